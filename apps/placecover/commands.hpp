@@ -1,0 +1,19 @@
+#pragma once
+/// @file
+/// Subcommands of the placecover CLI; each registers itself on the CLI11 app and runs when chosen.
+
+namespace CLI {
+class App;
+}
+
+namespace placecover::app {
+
+/// Exit codes of the command-line contract.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInternal = 3;
+
+/// Adds `robot check ROBOT.yaml`.
+void addRobotCommands(CLI::App& app, int& exit_code);
+
+}  // namespace placecover::app

@@ -1,0 +1,64 @@
+#pragma once
+/// @file
+/// Strict YAML reading helpers: every error names the file and the key path, unknown keys are
+/// rejected, numbers must be finite.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+namespace placecover::io {
+
+/// A YAML node with the file and key path it came from, for error messages.
+class YamlNode {
+ public:
+  YamlNode(YAML::Node node, std::string file, std::string path)
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+  /// Loads a YAML file whose root must be a mapping. @throws ParseError.
+  static YamlNode loadFile(const std::filesystem::path& file);
+
+  bool has(const std::string& key) const;
+  /// The child @p key; @throws ParseError when missing.
+  YamlNode operator[](const std::string& key) const;
+  /// Fails on keys not in @p allowed.
+  void allowOnly(std::initializer_list<const char*> allowed) const;
+  bool isMap() const { return node_.IsMap(); }
+  bool isSequence() const { return node_.IsSequence(); }
+  std::size_t size() const { return node_.size(); }
+  YamlNode at(std::size_t i) const;
+  /// Keys of a mapping, in file order.
+  std::vector<std::string> keys() const;
+
+  double asDouble() const;
+  int asInt() const;
+  std::uint64_t asUint64() const;
+  bool asBool() const;
+  std::string asString() const;
+  std::vector<std::string> asStringList() const;
+  Eigen::Vector3d asVector3() const;
+  Eigen::Vector2d asVector2() const;
+  double getDouble(const std::string& key, double fallback) const;
+  int getInt(const std::string& key, int fallback) const;
+  bool getBool(const std::string& key, bool fallback) const;
+  std::string getString(const std::string& key, const std::string& fallback) const;
+  Eigen::Vector3d getVector3(const std::string& key, const Eigen::Vector3d& fallback) const;
+
+  [[noreturn]] void fail(const std::string& what) const;
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }
+  /// The directory of the file, to resolve relative paths.
+  std::filesystem::path dir() const;
+  const YAML::Node& raw() const { return node_; }
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+};
+
+}  // namespace placecover::io

@@ -1,0 +1,4 @@
+placecover_add_layer(geometry
+  SOURCES se3.cpp mesh.cpp
+  DEPS placecover::core Eigen3::Eigen
+  PRIVATE_DEPS assimp::assimp)

@@ -1,0 +1,97 @@
+#include "placecover/geometry/mesh.hpp"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+
+#include "placecover/core/error.hpp"
+
+namespace placecover::geometry {
+
+double TriangleMesh::area() const {
+  double a = 0.0;
+  for (const auto& t : triangles) {
+    a += 0.5 * (vertices[t[1]] - vertices[t[0]]).cross(vertices[t[2]] - vertices[t[0]]).norm();
+  }
+  return a;
+}
+
+void TriangleMesh::transform(const Eigen::Isometry3d& X) {
+  for (auto& v : vertices) v = X * v;
+}
+
+void TriangleMesh::append(const TriangleMesh& other) {
+  const int offset = static_cast<int>(vertices.size());
+  vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
+  for (const auto& t : other.triangles) triangles.emplace_back(t.array() + offset);
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> TriangleMesh::bounds() const {
+  if (vertices.empty()) return {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  Eigen::Vector3d lo = vertices.front();
+  Eigen::Vector3d hi = lo;
+  for (const auto& v : vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  return {lo, hi};
+}
+
+namespace {
+void collectNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& parent,
+                 TriangleMesh& out) {
+  const aiMatrix4x4 M = parent * node->mTransformation;
+  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+    const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
+    const int offset = static_cast<int>(out.vertices.size());
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D p = M * mesh->mVertices[v];
+      out.vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      out.triangles.emplace_back(offset + static_cast<int>(face.mIndices[0]),
+                                 offset + static_cast<int>(face.mIndices[1]),
+                                 offset + static_cast<int>(face.mIndices[2]));
+    }
+  }
+  for (unsigned c = 0; c < node->mNumChildren; ++c) collectNode(scene, node->mChildren[c], M, out);
+}
+}  // namespace
+
+TriangleMesh loadMesh(const std::filesystem::path& path, const Eigen::Vector3d& scale) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw ParseError(path.string(), "mesh file not found");
+  }
+  Assimp::Importer importer;
+  // Collada files carry <unit> and <up_axis>; assimp applies them to the root transform.
+  const aiScene* scene =
+      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                           aiProcess_SortByPType | aiProcess_DropNormals);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    throw ParseError(path.string(), std::string("cannot read mesh: ") + importer.GetErrorString());
+  }
+  TriangleMesh mesh;
+  collectNode(scene, scene->mRootNode, aiMatrix4x4(), mesh);
+  if (mesh.empty()) throw ParseError(path.string(), "mesh holds no triangle");
+  for (auto& v : mesh.vertices) v = v.cwiseProduct(scale);
+  return mesh;
+}
+
+TriangleMesh makeBox(const Eigen::Vector3d& size) {
+  TriangleMesh m;
+  const Eigen::Vector3d h = 0.5 * size;
+  for (int i = 0; i < 8; ++i) {
+    m.vertices.emplace_back((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
+                            (i & 4) ? h.z() : -h.z());
+  }
+  const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                            {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  for (const auto& f : faces) m.triangles.emplace_back(f[0], f[1], f[2]);
+  return m;
+}
+
+}  // namespace placecover::geometry

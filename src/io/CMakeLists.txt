@@ -1,0 +1,4 @@
+file(GLOB PLACECOVER_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+placecover_add_layer(io
+  SOURCES ${PLACECOVER_IO_SOURCES}
+  DEPS placecover::robot yaml-cpp)

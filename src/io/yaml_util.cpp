@@ -1,0 +1,142 @@
+#include "placecover/io/yaml_util.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "placecover/core/error.hpp"
+
+namespace placecover::io {
+
+YamlNode YamlNode::loadFile(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ParseError(file.string(), "cannot open file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(buf.str());
+  } catch (const YAML::Exception& e) {
+    throw ParseError(file.string(),
+                     "malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!root || root.IsNull()) throw ParseError(file.string(), "file is empty");
+  if (!root.IsMap()) throw ParseError(file.string(), "top level must be a mapping of keys");
+  return {root, file.string(), ""};
+}
+
+void YamlNode::fail(const std::string& what) const {
+  throw ParseError(file_, (path_.empty() ? std::string() : "key '" + path_ + "': ") + what);
+}
+
+bool YamlNode::has(const std::string& key) const {
+  return node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+YamlNode YamlNode::operator[](const std::string& key) const {
+  const std::string child = path_.empty() ? key : path_ + "." + key;
+  if (!node_.IsMap()) fail("expected a mapping");
+  if (!node_[key]) throw ParseError(file_, "missing required key '" + child + "'");
+  return {node_[key], file_, child};
+}
+
+void YamlNode::allowOnly(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap()) fail("expected a mapping");
+  for (const auto& kv : node_) {
+    const auto key = kv.first.as<std::string>();
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || key == a;
+    if (!ok) {
+      throw ParseError(file_, "unknown key '" + (path_.empty() ? key : path_ + "." + key) + "'");
+    }
+  }
+}
+
+YamlNode YamlNode::at(std::size_t i) const {
+  if (!node_.IsSequence()) fail("expected a list");
+  return {node_[i], file_, path_ + "[" + std::to_string(i) + "]"};
+}
+
+std::vector<std::string> YamlNode::keys() const {
+  if (!node_.IsMap()) fail("expected a mapping");
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+double YamlNode::asDouble() const {
+  if (!node_.IsScalar()) fail("expected a number");
+  double v = 0;
+  if (!YAML::convert<double>::decode(node_, v))
+    fail("expected a number, got '" + node_.Scalar() + "'");
+  if (!std::isfinite(v)) fail("expected a finite number, got '" + node_.Scalar() + "'");
+  return v;
+}
+
+int YamlNode::asInt() const {
+  if (!node_.IsScalar()) fail("expected an integer");
+  int v = 0;
+  if (!YAML::convert<int>::decode(node_, v))
+    fail("expected an integer, got '" + node_.Scalar() + "'");
+  return v;
+}
+
+std::uint64_t YamlNode::asUint64() const {
+  if (!node_.IsScalar()) fail("expected a non-negative integer");
+  std::uint64_t v = 0;
+  if (!YAML::convert<std::uint64_t>::decode(node_, v) || node_.Scalar().front() == '-') {
+    fail("expected a non-negative integer, got '" + node_.Scalar() + "'");
+  }
+  return v;
+}
+
+bool YamlNode::asBool() const {
+  bool v = false;
+  if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, v)) fail("expected true or false");
+  return v;
+}
+
+std::string YamlNode::asString() const {
+  if (!node_.IsScalar()) fail("expected a string");
+  return node_.Scalar();
+}
+
+std::vector<std::string> YamlNode::asStringList() const {
+  if (!node_.IsSequence()) fail("expected a list of strings");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < node_.size(); ++i) out.push_back(at(i).asString());
+  return out;
+}
+
+Eigen::Vector3d YamlNode::asVector3() const {
+  if (!node_.IsSequence() || node_.size() != 3) fail("expected a list of 3 numbers");
+  return {at(0).asDouble(), at(1).asDouble(), at(2).asDouble()};
+}
+
+Eigen::Vector2d YamlNode::asVector2() const {
+  if (!node_.IsSequence() || node_.size() != 2) fail("expected a list of 2 numbers");
+  return {at(0).asDouble(), at(1).asDouble()};
+}
+
+double YamlNode::getDouble(const std::string& key, double fallback) const {
+  return has(key) ? (*this)[key].asDouble() : fallback;
+}
+int YamlNode::getInt(const std::string& key, int fallback) const {
+  return has(key) ? (*this)[key].asInt() : fallback;
+}
+bool YamlNode::getBool(const std::string& key, bool fallback) const {
+  return has(key) ? (*this)[key].asBool() : fallback;
+}
+std::string YamlNode::getString(const std::string& key, const std::string& fallback) const {
+  return has(key) ? (*this)[key].asString() : fallback;
+}
+Eigen::Vector3d YamlNode::getVector3(const std::string& key,
+                                     const Eigen::Vector3d& fallback) const {
+  return has(key) ? (*this)[key].asVector3() : fallback;
+}
+
+std::filesystem::path YamlNode::dir() const {
+  return std::filesystem::absolute(std::filesystem::path(file_)).parent_path();
+}
+
+}  // namespace placecover::io

@@ -1,0 +1,287 @@
+#include "placecover/robot/urdf_loader.hpp"
+
+#include <console_bridge/console.h>
+#include <tinyxml2.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cctype>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "placecover/core/error.hpp"
+
+namespace placecover::robot {
+
+namespace {
+
+// Captures urdfdom's console_bridge errors so they end up in our one-line message.
+class CaptureHandler : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*file*/,
+           int /*line*/) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) {
+      first_error = text;
+    }
+  }
+  std::string first_error;
+};
+
+std::mutex& parserMutex() {
+  static std::mutex m;
+  return m;
+}
+
+Eigen::Isometry3d toIso(const urdf::Pose& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return X;
+}
+
+std::string firstLine(const std::string& s) {
+  std::string line = s.substr(0, s.find('\n'));
+  while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+  return line;
+}
+
+// "malformed XML at line N: mismatched element (XMLElement name=link)".
+std::string xmlError(const tinyxml2::XMLDocument& doc) {
+  std::string kind = doc.ErrorName();
+  const std::string prefix = "XML_ERROR_";
+  if (kind.rfind(prefix, 0) == 0) kind = kind.substr(prefix.size());
+  for (auto& c : kind) c = c == '_' ? ' ' : static_cast<char>(std::tolower(c));
+  std::string detail = firstLine(doc.ErrorStr());
+  const auto pos = detail.find("Line number=");
+  detail = pos == std::string::npos ? "" : detail.substr(detail.find(": ", pos) + 2);
+  return "malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " + kind +
+         (detail.empty() ? "" : " (" + detail + ")");
+}
+
+std::filesystem::path resolveUri(const std::string& uri, const std::string& source,
+                                 const std::filesystem::path& base_dir, const UrdfOptions& opt) {
+  namespace fs = std::filesystem;
+  const std::string pkg = "package://";
+  const std::string file = "file://";
+  std::error_code ec;
+  if (uri.rfind(pkg, 0) == 0) {
+    const std::string rest = uri.substr(pkg.size());
+    const std::string name = rest.substr(0, rest.find('/'));
+    const std::string tail =
+        rest.find('/') == std::string::npos ? "" : rest.substr(rest.find('/') + 1);
+    for (const auto& root : opt.package_roots) {
+      for (const fs::path& candidate : {root / name / tail, root / tail, root / rest}) {
+        if (fs::is_regular_file(candidate, ec)) return candidate;
+      }
+    }
+    if (opt.require_meshes) {
+      throw ParseError(source, "cannot resolve mesh '" + uri + "' (package '" + name +
+                                   "' not found in " + std::to_string(opt.package_roots.size()) +
+                                   " package roots)");
+    }
+    return {};
+  }
+  fs::path p = uri.rfind(file, 0) == 0 ? fs::path(uri.substr(file.size())) : fs::path(uri);
+  if (p.is_relative()) p = base_dir / p;
+  if (opt.require_meshes && !fs::is_regular_file(p, ec)) {
+    throw ParseError(source, "mesh file '" + uri + "' not found (looked for " + p.string() + ")");
+  }
+  return p;
+}
+
+bool toShape(const urdf::Geometry& g, const urdf::Pose& origin, const std::string& source,
+             const std::filesystem::path& base_dir, const UrdfOptions& opt, Shape& s) {
+  s.X_LS = toIso(origin);
+  switch (g.type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(g);
+      s.type = ShapeType::kBox;
+      s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+      return true;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& c = static_cast<const urdf::Cylinder&>(g);
+      s.type = ShapeType::kCylinder;
+      s.size = Eigen::Vector3d(c.radius, c.length, 0.0);
+      return true;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto& sp = static_cast<const urdf::Sphere&>(g);
+      s.type = ShapeType::kSphere;
+      s.size = Eigen::Vector3d(sp.radius, 0.0, 0.0);
+      return true;
+    }
+    case urdf::Geometry::MESH: {
+      const auto& m = static_cast<const urdf::Mesh&>(g);
+      s.type = ShapeType::kMesh;
+      s.mesh_path = resolveUri(m.filename, source, base_dir, opt);
+      s.scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z);
+      return !s.mesh_path.empty();
+    }
+  }
+  return false;
+}
+
+JointType toJointType(const urdf::Joint& j, const std::string& source) {
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE:
+      return JointType::kRevolute;
+    case urdf::Joint::CONTINUOUS:
+      return JointType::kContinuous;
+    case urdf::Joint::PRISMATIC:
+      return JointType::kPrismatic;
+    case urdf::Joint::FIXED:
+      return JointType::kFixed;
+    case urdf::Joint::FLOATING:
+      throw ParseError(source, "joint '" + j.name +
+                                   "' is floating; placecover models the base pose itself "
+                                   "(make the joint fixed)");
+    case urdf::Joint::PLANAR:
+      throw ParseError(source, "joint '" + j.name + "' is planar, which is not supported");
+    default:
+      break;
+  }
+  throw ParseError(source, "joint '" + j.name + "' has an unknown type");
+}
+
+}  // namespace
+
+RobotDescription parseUrdf(const std::string& xml, const std::string& source,
+                           const std::filesystem::path& base_dir, const UrdfOptions& options) {
+  {
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+      throw ParseError(source, xmlError(doc));
+    }
+    if (doc.RootElement() == nullptr || std::string(doc.RootElement()->Name()) != "robot") {
+      throw ParseError(source, "not a URDF: the root element must be <robot>");
+    }
+  }
+  urdf::ModelInterfaceSharedPtr urdf_model;
+  {
+    std::lock_guard<std::mutex> lock(parserMutex());
+    CaptureHandler handler;
+    console_bridge::useOutputHandler(&handler);
+    urdf_model = urdf::parseURDF(xml);
+    console_bridge::restorePreviousOutputHandler();
+    if (!urdf_model) {
+      throw ParseError(source, "invalid URDF: " + (handler.first_error.empty()
+                                                       ? std::string("urdfdom rejected it")
+                                                       : firstLine(handler.first_error)));
+    }
+  }
+  RobotDescription d;
+  d.name = urdf_model->getName();
+  d.source = source;
+  std::map<std::string, int> link_index;
+  for (const auto& [name, link] : urdf_model->links_) {
+    Link l;
+    l.name = name;
+    if (link->inertial) {
+      l.inertial.mass = link->inertial->mass;
+      l.inertial.p_LC = toIso(link->inertial->origin).translation();
+    }
+    for (const auto& c : link->collision_array) {
+      Shape s;
+      if (c && c->geometry && toShape(*c->geometry, c->origin, source, base_dir, options, s)) {
+        l.collisions.push_back(s);
+      }
+    }
+    for (const auto& v : link->visual_array) {
+      Shape s;
+      if (v && v->geometry && toShape(*v->geometry, v->origin, source, base_dir, options, s)) {
+        l.visuals.push_back(s);
+      }
+    }
+    link_index[name] = static_cast<int>(d.links.size());
+    d.links.push_back(std::move(l));
+  }
+  for (const auto& [name, joint] : urdf_model->joints_) {
+    Joint j;
+    j.name = name;
+    j.type = toJointType(*joint, source);
+    j.parent_link = link_index.at(joint->parent_link_name);
+    j.child_link = link_index.at(joint->child_link_name);
+    j.X_PJ = toIso(joint->parent_to_joint_origin_transform);
+    j.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
+    if (joint->limits) {
+      j.lower = joint->limits->lower;
+      j.upper = joint->limits->upper;
+      j.max_velocity = joint->limits->velocity;
+    } else if (j.type == JointType::kRevolute || j.type == JointType::kPrismatic) {
+      throw ParseError(source, "joint '" + name + "' has no <limit>");
+    }
+    if (j.type != JointType::kFixed && j.type != JointType::kContinuous && j.lower > j.upper) {
+      std::ostringstream msg;
+      msg << "joint '" << name << "' has lower limit " << j.lower << " > upper limit " << j.upper;
+      throw ParseError(source, msg.str());
+    }
+    if (joint->mimic) {
+      j.mimic_joint = joint->mimic->joint_name;
+      j.mimic_multiplier = joint->mimic->multiplier;
+      j.mimic_offset = joint->mimic->offset;
+    }
+    d.joints.push_back(std::move(j));
+  }
+  // Defaults: base = root, tool = deepest link, planning = every movable non-mimic joint.
+  const auto root = urdf_model->getRoot();
+  d.base_link = root ? root->name : "";
+  int best_depth = -1;
+  for (const auto& [name, link] : urdf_model->links_) {
+    int depth = 0;
+    for (auto p = link->getParent(); p; p = p->getParent()) ++depth;
+    if (depth > best_depth) {
+      best_depth = depth;
+      d.tool_link = name;
+    }
+  }
+  for (const auto& j : d.joints) {
+    if (j.type != JointType::kFixed && j.mimic_joint.empty()) d.planning_joints.push_back(j.name);
+  }
+  return d;
+}
+
+RobotDescription loadUrdf(const std::filesystem::path& path, const UrdfOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParseError(path.string(), "cannot open URDF file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string xml = buf.str();
+  if (xml.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw ParseError(path.string(), "URDF file is empty");
+  }
+  return parseUrdf(xml, path.string(), std::filesystem::absolute(path).parent_path(), options);
+}
+
+std::vector<std::pair<std::string, std::string>> loadSrdfDisabledCollisions(
+    const std::filesystem::path& path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(path.string().c_str()) != tinyxml2::XML_SUCCESS) {
+    if (doc.ErrorID() == tinyxml2::XML_ERROR_FILE_NOT_FOUND) {
+      throw ParseError(path.string(), "SRDF file not found");
+    }
+    throw ParseError(path.string(), xmlError(doc));
+  }
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (root == nullptr || std::string(root->Name()) != "robot") {
+    throw ParseError(path.string(), "not an SRDF: the root element must be <robot>");
+  }
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (const auto* e = root->FirstChildElement("disable_collisions"); e != nullptr;
+       e = e->NextSiblingElement("disable_collisions")) {
+    const char* a = e->Attribute("link1");
+    const char* b = e->Attribute("link2");
+    if (a == nullptr || b == nullptr) {
+      throw ParseError(path.string(), "<disable_collisions> at line " +
+                                          std::to_string(e->GetLineNum()) +
+                                          " needs link1 and link2");
+    }
+    pairs.emplace_back(a, b);
+  }
+  return pairs;
+}
+
+}  // namespace placecover::robot
