@@ -1,0 +1,66 @@
+#pragma once
+/// @file
+/// Collision queries (Model/Data split): the model is const and shared, all mutable state is in a
+/// per-thread CollisionData. Queries do not allocate (except filling an optional report).
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+
+#include "placecover/collision/collision_model.hpp"
+#include "placecover/robot/kinematics.hpp"
+
+namespace placecover::collision {
+
+/// Per-thread scratch of the collision queries: FCL objects for the robot shapes (sharing the
+/// model's geometry) and request/result buffers. Build one per thread from the model.
+class CollisionData {
+ public:
+  /// An empty data (usable with no model; queries on it throw InvalidArgument).
+  CollisionData();
+  /// Allocates everything the queries on @p model need.
+  explicit CollisionData(const CollisionModel& model);
+  ~CollisionData();
+  CollisionData(const CollisionData& other);
+  CollisionData& operator=(const CollisionData& other);
+  CollisionData(CollisionData&& other) noexcept;
+  CollisionData& operator=(CollisionData&& other) noexcept;
+
+  /// FCL objects and buffers (defined in src/collision).
+  struct Impl;
+  /// Internal: the FCL scratch (src/collision only; valid() must be true).
+  Impl& impl() { return *impl_; }
+  /// True when built for a model.
+  bool valid() const { return impl_ != nullptr; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Diagnostics of the first contact (or the closest pair) found by a query.
+struct CollisionReport {
+  std::string first;      ///< robot link name
+  std::string second;     ///< robot link name (self) or environment mesh name
+  double distance = 0.0;  ///< m, distance queries only
+};
+
+/// True when two checked robot link pairs (ACM applied) intersect. @p robot_data holds the link
+/// poses X_BL after robot::forwardKinematics. Stops at the first contact; fills @p report
+/// (optional) with the pair. @throws InvalidArgument when @p data was not built for @p model.
+bool selfCollision(const CollisionModel& model, CollisionData& data,
+                   const robot::RobotData& robot_data, CollisionReport* report = nullptr);
+
+/// True when a robot shape (links in CollisionSettings::environment_ignored_links excepted)
+/// intersects the environment, the robot base standing at @p X_WB (base pose in the world).
+/// Stops at the first contact; fills @p report (optional).
+bool environmentCollision(const CollisionModel& model, CollisionData& data,
+                          const robot::RobotData& robot_data, const Eigen::Isometry3d& X_WB,
+                          CollisionReport* report = nullptr);
+
+/// Minimum distance (m) between the robot shapes and the environment; 0 when touching or
+/// intersecting, +infinity without environment. Much slower than environmentCollision.
+double environmentDistance(const CollisionModel& model, CollisionData& data,
+                           const robot::RobotData& robot_data, const Eigen::Isometry3d& X_WB,
+                           CollisionReport* report = nullptr);
+
+}  // namespace placecover::collision

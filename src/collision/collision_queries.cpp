@@ -1,0 +1,190 @@
+#include <cstdint>
+#include <limits>
+
+#include "fcl_types.hpp"
+#include "placecover/collision/collision.hpp"
+#include "placecover/core/error.hpp"
+
+namespace placecover::collision {
+
+CollisionData::CollisionData() = default;
+CollisionData::~CollisionData() = default;
+CollisionData::CollisionData(CollisionData&& other) noexcept = default;
+CollisionData& CollisionData::operator=(CollisionData&& other) noexcept = default;
+
+CollisionData::CollisionData(const CollisionModel& model) : impl_(std::make_unique<Impl>()) {
+  initData(model.robotGeometry(), *impl_);
+}
+
+void initData(const CollisionModel::Robot& robot, CollisionData::Impl& data) {
+  data.robot = &robot;
+  data.objects.clear();
+  data.objects.reserve(robot.prototypes.size());
+  for (const auto& proto : robot.prototypes) data.objects.emplace_back(*proto);
+  data.request.num_max_contacts = 1;
+  data.request.enable_contact = false;
+  data.result.clear();
+}
+
+CollisionData::CollisionData(const CollisionData& other)
+    : impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}
+
+CollisionData& CollisionData::operator=(const CollisionData& other) {
+  if (this != &other) impl_ = other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr;
+  return *this;
+}
+
+void updatePoses(const CollisionModel::Robot& robot, CollisionData::Impl& data,
+                 const robot::RobotData& robot_data, const Eigen::Isometry3d& X_QB) {
+  for (std::size_t s = 0; s < robot.shapes.size(); ++s) {
+    const RobotShape& shape = robot.shapes[s];
+    data.objects[s].setPose(
+        X_QB * robot_data.X_BL[static_cast<std::size_t>(shape.link)] * shape.X_LS, shape);
+  }
+}
+
+bool shapesCollide(CollisionData::Impl& data, int i, int j) {
+  const RobotObject& a = data.objects[static_cast<std::size_t>(i)];
+  const RobotObject& b = data.objects[static_cast<std::size_t>(j)];
+  if (!a.getAABB().overlap(b.getAABB())) return false;
+  data.result.clear();
+  fcl::collide(&a, &b, data.request, data.result);
+  return data.result.isCollision();
+}
+
+namespace {
+
+CollisionData::Impl& checkedData(const CollisionModel& model, CollisionData& data,
+                                 const robot::RobotData& robot_data, const char* function) {
+  if (!data.valid() || data.impl().robot != &model.robotGeometry()) {
+    throw InvalidArgument(std::string(function) +
+                          ": CollisionData was not built for this CollisionModel");
+  }
+  if (robot_data.X_BL.size() != model.robot().links().size()) {
+    throw InvalidArgument(std::string(function) + ": expected RobotData with " +
+                          std::to_string(model.robot().links().size()) + " link poses, got " +
+                          std::to_string(robot_data.X_BL.size()));
+  }
+  return data.impl();
+}
+
+const std::string& linkName(const CollisionModel& model, int shape) {
+  return model.robot()
+      .links()[static_cast<std::size_t>(model.shapeLink(static_cast<std::size_t>(shape)))]
+      .name;
+}
+
+const std::string& envName(const CollisionModel::Environment& env, const fcl::CollisionObjectd* o) {
+  for (std::size_t i = 0; i < env.objects.size(); ++i) {
+    if (env.objects[i].get() == o) return env.names[i];
+  }
+  static const std::string kUnknown = "?";
+  return kUnknown;
+}
+
+struct EnvCollide {
+  CollisionData::Impl* data = nullptr;
+  const fcl::CollisionObjectd* robot = nullptr;
+  const fcl::CollisionObjectd* hit = nullptr;
+};
+
+bool envCollideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
+  auto* c = static_cast<EnvCollide*>(cdata);
+  c->data->result.clear();
+  fcl::collide(o1, o2, c->data->request, c->data->result);
+  if (!c->data->result.isCollision()) return false;
+  c->hit = (o1 == c->robot) ? o2 : o1;
+  return true;
+}
+
+struct EnvDistance {
+  CollisionData::Impl* data = nullptr;
+  const fcl::CollisionObjectd* robot = nullptr;
+  const fcl::CollisionObjectd* closest = nullptr;
+  double min_distance = std::numeric_limits<double>::infinity();
+};
+
+bool envDistanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata,
+                         double& dist) {
+  auto* c = static_cast<EnvDistance*>(cdata);
+  c->data->distance_result.clear();
+  const double d =
+      std::max(0.0, fcl::distance(o1, o2, c->data->distance_request, c->data->distance_result));
+  if (d < c->min_distance) {
+    c->min_distance = d;
+    c->closest = (o1 == c->robot) ? o2 : o1;
+  }
+  dist = std::min(dist, d);
+  return d <= 0.0;
+}
+
+}  // namespace
+
+bool selfCollision(const CollisionModel& model, CollisionData& data,
+                   const robot::RobotData& robot_data, CollisionReport* report) {
+  CollisionData::Impl& d = checkedData(model, data, robot_data, "selfCollision");
+  const CollisionModel::Robot& robot = model.robotGeometry();
+  if (robot.checked_shapes.empty()) return false;
+  updatePoses(robot, d, robot_data, Eigen::Isometry3d::Identity());
+  for (const auto& [i, j] : robot.checked_shapes) {
+    if (shapesCollide(d, i, j)) {
+      if (report != nullptr) {
+        report->first = linkName(model, i);
+        report->second = linkName(model, j);
+        report->distance = 0.0;
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+bool environmentCollision(const CollisionModel& model, CollisionData& data,
+                          const robot::RobotData& robot_data, const Eigen::Isometry3d& X_WB,
+                          CollisionReport* report) {
+  CollisionData::Impl& d = checkedData(model, data, robot_data, "environmentCollision");
+  const CollisionModel::Environment& env = model.environment();
+  if (env.objects.empty() || env.checked_shapes.empty()) return false;
+  updatePoses(model.robotGeometry(), d, robot_data, X_WB);
+  for (int s : env.checked_shapes) {
+    RobotObject& obj = d.objects[static_cast<std::size_t>(s)];
+    EnvCollide c{&d, &obj, nullptr};
+    env.manager->collide(&obj, &c, &envCollideCallback);
+    if (c.hit != nullptr) {
+      if (report != nullptr) {
+        report->first = linkName(model, s);
+        report->second = envName(env, c.hit);
+        report->distance = 0.0;
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+double environmentDistance(const CollisionModel& model, CollisionData& data,
+                           const robot::RobotData& robot_data, const Eigen::Isometry3d& X_WB,
+                           CollisionReport* report) {
+  CollisionData::Impl& d = checkedData(model, data, robot_data, "environmentDistance");
+  const CollisionModel::Environment& env = model.environment();
+  double best = std::numeric_limits<double>::infinity();
+  if (env.objects.empty()) return best;
+  updatePoses(model.robotGeometry(), d, robot_data, X_WB);
+  for (int s : env.checked_shapes) {
+    RobotObject& obj = d.objects[static_cast<std::size_t>(s)];
+    EnvDistance c{&d, &obj, nullptr};
+    env.manager->distance(&obj, &c, &envDistanceCallback);
+    if (c.closest != nullptr && c.min_distance < best) {
+      best = c.min_distance;
+      if (report != nullptr) {
+        report->first = linkName(model, s);
+        report->second = envName(env, c.closest);
+        report->distance = best;
+      }
+    }
+    if (best <= 0.0) break;
+  }
+  return best;
+}
+
+}  // namespace placecover::collision

@@ -1,0 +1,88 @@
+#pragma once
+// Internal: the FCL side of CollisionModel / CollisionData (never included by public headers).
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/collision_geometry.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "placecover/collision/collision.hpp"
+#include "placecover/collision/collision_model.hpp"
+
+namespace placecover::collision {
+
+/// One robot collision shape.
+struct RobotShape {
+  int link = -1;
+  Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  Eigen::Vector3d aabb_center_S = Eigen::Vector3d::Zero();  ///< local AABB centre (shape frame)
+  Eigen::Vector3d aabb_half_S = Eigen::Vector3d::Zero();    ///< local AABB half extents
+};
+
+/// Robot geometry plus ACM; shared by models that differ only by environment.
+struct CollisionModel::Robot {
+  std::vector<RobotShape> shapes;
+  /// Prototype objects (built once, single-threaded: FCL's constructor writes the geometry's
+  /// local AABB); CollisionData copies them.
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> prototypes;
+  std::vector<std::vector<int>> link_shapes;  ///< shape indices per link
+  AllowedCollisionMatrix acm;
+  AcmInfo acm_info;
+  std::vector<std::pair<int, int>> checked_links;
+  std::vector<std::pair<int, int>> checked_shapes;
+};
+
+/// Environment objects in a broadphase tree.
+struct CollisionModel::Environment {
+  std::vector<std::string> names;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  ///< same order as names
+  std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> manager;
+  std::vector<int> checked_shapes;  ///< robot shapes checked against the environment, tool first
+  std::size_t triangles = 0;
+};
+
+/// A robot shape object whose pose and (tight, oriented-box based) AABB are set directly.
+class RobotObject : public fcl::CollisionObjectd {
+ public:
+  explicit RobotObject(const fcl::CollisionObjectd& prototype) : fcl::CollisionObjectd(prototype) {}
+  /// Sets the pose X (shape in the query frame) and the AABB of the rotated local box.
+  void setPose(const Eigen::Isometry3d& X, const RobotShape& shape) {
+    setTransform(X);
+    const Eigen::Vector3d c = X * shape.aabb_center_S;
+    const Eigen::Vector3d h = X.linear().cwiseAbs() * shape.aabb_half_S;
+    aabb.min_ = c - h;
+    aabb.max_ = c + h;
+  }
+};
+
+/// Per-thread scratch.
+struct CollisionData::Impl {
+  const CollisionModel::Robot* robot = nullptr;  ///< the geometry the objects were copied from
+  std::vector<RobotObject> objects;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::DistanceRequestd distance_request;
+  fcl::DistanceResultd distance_result;
+};
+
+/// Points @p data at @p robot and copies the prototype objects.
+void initData(const CollisionModel::Robot& robot, CollisionData::Impl& data);
+
+/// Sets every robot object's pose to X_QB * X_BL * X_LS (Q = query frame).
+void updatePoses(const CollisionModel::Robot& robot, CollisionData::Impl& data,
+                 const robot::RobotData& robot_data, const Eigen::Isometry3d& X_QB);
+
+/// True when shapes @p i and @p j (poses already set) intersect: AABB test, then narrow phase.
+bool shapesCollide(CollisionData::Impl& data, int i, int j);
+
+/// Builds the ACM and the checked pair lists of @p robot_geom (shapes already built).
+void buildAcm(const robot::RobotModel& model, const CollisionSettings& settings,
+              CollisionModel::Robot& robot_geom);
+
+}  // namespace placecover::collision

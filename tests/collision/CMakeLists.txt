@@ -1,0 +1,3 @@
+placecover_add_test(test_collision
+  SOURCES collision_test.cpp acm_test.cpp
+  DEPS placecover::collision)

@@ -1,0 +1,3 @@
+placecover_add_test(test_constraints
+  SOURCES constraints_test.cpp
+  DEPS placecover::constraints)
