@@ -32,3 +32,6 @@ endif()
 if(PLACECOVER_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+
+# Reachability map slices as PNG pictures (libpng's simplified write API).
+find_package(PNG 1.6 REQUIRED)
