@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// Probabilistic path shortening (shortcutting) of joint-space paths with the one validity
+/// check. Every segment it creates is checked with validateSegment() at the given step, i.e.
+/// exactly as validatePath() samples it, so a shortened path of a valid path is valid. Draws
+/// only from the given placecover::Rng: deterministic for a given stream.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+
+#include "placecover/constraints/state_validator.hpp"
+#include "placecover/core/rng.hpp"
+#include "placecover/motion/path.hpp"
+
+namespace placecover::motion {
+
+/// Effort and acceptance of shortcutPath (plain data).
+struct ShortcutSettings {
+  /// First run a greedy vertex pass: from each waypoint, connect straight to the farthest later
+  /// waypoint that a valid segment reaches, dropping the waypoints in between.
+  bool reduce_vertices = true;
+  /// Random partial shortcuts: attempts to join two random points along the path (0 = none).
+  int max_attempts = 100;
+  /// Stop after this many consecutive failed attempts (0 = never stop early).
+  int max_failures = 30;
+  /// Joint-space length (rad or m) an accepted shortcut must save; > 0.
+  double min_gain = 1e-6;
+  /// A random point closer than this (joint distance along the path, rad or m) to a waypoint
+  /// is moved onto it, avoiding tiny segments; >= 0.
+  double snap = 0.01;
+};
+
+/// What shortcutPath did.
+struct ShortcutStats {
+  int removed_by_vertex_pass = 0;  ///< waypoints dropped by the greedy vertex pass
+  int attempts = 0;                ///< random attempts made
+  int accepted = 0;                ///< random attempts that shortened the path
+};
+
+/// Shortens @p path in place (ends kept bit-exact; never longer in joint space). Segments are
+/// checked with validateSegment(validator, data, ..., X_WB, step). Waypoints are assumed valid.
+/// @throws InvalidArgument for step <= 0, min_gain <= 0, snap < 0 or wrong waypoint sizes
+ShortcutStats shortcutPath(const constraints::StateValidator& validator,
+                           constraints::ValidatorData& data, JointPath& path,
+                           const Eigen::Isometry3d& X_WB, double step,
+                           const ShortcutSettings& settings, Rng& rng);
+
+}  // namespace placecover::motion

@@ -1,0 +1,159 @@
+#include "placecover/motion/shortcut.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "placecover/core/error.hpp"
+
+namespace placecover::motion {
+namespace {
+
+void checkSettings(const ShortcutSettings& s, double step) {
+  if (!(step > 0.0)) {
+    throw InvalidArgument("shortcutPath: expected step > 0, got " + std::to_string(step));
+  }
+  if (!(s.min_gain > 0.0)) {
+    throw InvalidArgument("shortcutPath: expected min_gain > 0, got " + std::to_string(s.min_gain));
+  }
+  if (!(s.snap >= 0.0)) {
+    throw InvalidArgument("shortcutPath: expected snap >= 0, got " + std::to_string(s.snap));
+  }
+}
+
+// A point along the path: on waypoint `vertex` (>= 0), or inside segment `segment` at `q`.
+struct PathPoint {
+  double at = 0.0;  // arc length from the start (snapped)
+  int vertex = -1;
+  int segment = -1;
+  Eigen::VectorXd q;
+};
+
+class Shortcutter {
+ public:
+  Shortcutter(const constraints::StateValidator& validator, constraints::ValidatorData& data,
+              JointPath& path, const Eigen::Isometry3d& X_WB, double step, double snap)
+      : validator_(validator), data_(data), path_(path), X_WB_(X_WB), step_(step), snap_(snap) {}
+
+  bool segmentValid(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    return validateSegment(validator_, data_, a, b, X_WB_, step_, scratch_);
+  }
+
+  int vertexPass() {
+    int removed = 0;
+    for (std::size_t i = 0; i + 2 < path_.size(); ++i) {
+      for (std::size_t j = path_.size() - 1; j >= i + 2; --j) {
+        if (segmentValid(path_[i], path_[j])) {
+          path_.erase(path_.begin() + static_cast<long>(i + 1), path_.begin() + static_cast<long>(j));
+          removed += static_cast<int>(j - i - 1);
+          break;
+        }
+      }
+    }
+    return removed;
+  }
+
+  void updateLengths() {
+    cum_.assign(path_.size(), 0.0);
+    for (std::size_t i = 1; i < path_.size(); ++i) {
+      cum_[i] = cum_[i - 1] + (path_[i] - path_[i - 1]).norm();
+    }
+  }
+
+  double length() const { return cum_.back(); }
+
+  // Locates arc length u, snapping to a waypoint within snap_.
+  void locate(double u, PathPoint& p) const {
+    const auto last = static_cast<int>(path_.size()) - 1;
+    auto it = std::upper_bound(cum_.begin(), cum_.end(), u);
+    int seg = std::clamp(static_cast<int>(it - cum_.begin()) - 1, 0, last - 1);
+    const double lo = cum_[static_cast<std::size_t>(seg)];
+    const double hi = cum_[static_cast<std::size_t>(seg) + 1];
+    p.vertex = -1;
+    p.segment = seg;
+    if (u - lo <= snap_ || hi - lo <= 0.0) {
+      p.vertex = seg;
+    } else if (hi - u <= snap_) {
+      p.vertex = seg + 1;
+    }
+    if (p.vertex >= 0) {
+      p.at = cum_[static_cast<std::size_t>(p.vertex)];
+      return;
+    }
+    p.at = u;
+    const double t = (u - lo) / (hi - lo);
+    const Eigen::VectorXd& a = path_[static_cast<std::size_t>(seg)];
+    const Eigen::VectorXd& b = path_[static_cast<std::size_t>(seg) + 1];
+    p.q.noalias() = a + t * (b - a);
+  }
+
+  // Joins a and b (a before b) if valid and shorter by min_gain; returns true when applied.
+  bool tryJoin(const PathPoint& a, const PathPoint& b, double min_gain) {
+    const Eigen::VectorXd& qa = a.vertex >= 0 ? path_[static_cast<std::size_t>(a.vertex)] : a.q;
+    const Eigen::VectorXd& qb = b.vertex >= 0 ? path_[static_cast<std::size_t>(b.vertex)] : b.q;
+    const int left = a.vertex >= 0 ? a.vertex : a.segment;       // kept waypoint before qa
+    const int right = b.vertex >= 0 ? b.vertex : b.segment + 1;  // kept waypoint after qb
+    if (right - left < (a.vertex >= 0 && b.vertex >= 0 ? 2 : 1)) return false;
+    if ((b.at - a.at) - (qb - qa).norm() < min_gain) return false;
+    if (!segmentValid(qa, qb)) return false;
+    if (a.vertex < 0 && !segmentValid(path_[static_cast<std::size_t>(left)], qa)) return false;
+    if (b.vertex < 0 && !segmentValid(qb, path_[static_cast<std::size_t>(right)])) return false;
+    JointPath middle;
+    if (a.vertex < 0) middle.push_back(qa);
+    if (b.vertex < 0) middle.push_back(qb);
+    const auto first = path_.begin() + left + 1;
+    path_.erase(first, path_.begin() + right);
+    path_.insert(path_.begin() + left + 1, middle.begin(), middle.end());
+    return true;
+  }
+
+ private:
+  const constraints::StateValidator& validator_;
+  constraints::ValidatorData& data_;
+  JointPath& path_;
+  const Eigen::Isometry3d& X_WB_;
+  double step_;
+  double snap_;
+  Eigen::VectorXd scratch_;
+  std::vector<double> cum_;
+};
+
+}  // namespace
+
+ShortcutStats shortcutPath(const constraints::StateValidator& validator,
+                           constraints::ValidatorData& data, JointPath& path,
+                           const Eigen::Isometry3d& X_WB, double step,
+                           const ShortcutSettings& settings, Rng& rng) {
+  checkSettings(settings, step);
+  ShortcutStats stats;
+  const Eigen::Index n = validator.robot().numPlanning();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i].size() != n) {
+      throw InvalidArgument("shortcutPath: expected waypoint " + std::to_string(i) + " of size " +
+                            std::to_string(n) + ", got " + std::to_string(path[i].size()));
+    }
+  }
+  if (path.size() < 3) return stats;
+  Shortcutter sc(validator, data, path, X_WB, step, settings.snap);
+  if (settings.reduce_vertices) stats.removed_by_vertex_pass = sc.vertexPass();
+  PathPoint a, b;
+  int failures = 0;
+  for (int attempt = 0; attempt < settings.max_attempts && path.size() >= 3; ++attempt) {
+    if (settings.max_failures > 0 && failures >= settings.max_failures) break;
+    if (attempt == 0 || failures == 0) sc.updateLengths();
+    ++stats.attempts;
+    double u0 = rng.uniform(0.0, sc.length());
+    double u1 = rng.uniform(0.0, sc.length());
+    if (u1 < u0) std::swap(u0, u1);
+    sc.locate(u0, a);
+    sc.locate(u1, b);
+    if (sc.tryJoin(a, b, settings.min_gain)) {
+      ++stats.accepted;
+      failures = 0;
+    } else {
+      ++failures;
+    }
+  }
+  return stats;
+}
+
+}  // namespace placecover::motion
