@@ -10,7 +10,8 @@ endforeach()
 
 add_library(placecover_all INTERFACE)
 add_library(placecover::placecover ALIAS placecover_all)
-foreach(layer core geometry robot collision constraints reachability motion coverage placement io)
+foreach(layer core geometry robot collision constraints reachability motion coverage placement io
+              io_plan)
   if(TARGET placecover_${layer})
     target_link_libraries(placecover_all INTERFACE placecover::${layer})
   endif()

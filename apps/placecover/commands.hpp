@@ -15,5 +15,9 @@ inline constexpr int kExitInternal = 3;
 
 /// Adds `robot check ROBOT.yaml`.
 void addRobotCommands(CLI::App& app, int& exit_code);
+void addReachmapCommands(CLI::App& app, int& exit_code);
+
+/// Adds `plan SCENARIO.yaml`.
+void addPlanCommand(CLI::App& app, int& exit_code);
 
 }  // namespace placecover::app

@@ -1,4 +1,9 @@
-file(GLOB PLACECOVER_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Two targets: placecover::io (robot config, YAML helpers; no planner dependency, so the
+# KDL oracle test can use it without OMPL in the process) and placecover::io_plan (scenario,
+# planner runs, solution JSON).
 placecover_add_layer(io
-  SOURCES ${PLACECOVER_IO_SOURCES}
+  SOURCES yaml_util.cpp robot_config.cpp
   DEPS placecover::robot yaml-cpp)
+placecover_add_layer(io_plan
+  SOURCES scenario.cpp scenario_run.cpp solution_json.cpp
+  DEPS placecover::io placecover::placement placecover::collision nlohmann_json::nlohmann_json)

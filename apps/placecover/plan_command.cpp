@@ -1,0 +1,93 @@
+// `placecover plan SCENARIO.yaml [--seed N] [--threads N] [--out DIR]`.
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "commands.hpp"
+#include "placecover/io/scenario_run.hpp"
+#include "placecover/io/solution_json.hpp"
+
+namespace placecover::app {
+
+namespace {
+struct PlanOptions {
+  std::string scenario;
+  std::optional<std::uint64_t> seed;
+  int threads = 0;
+  std::string out;
+};
+
+void printSummary(const io::PreparedScenario& p, const placement::Solution& sol) {
+  std::printf("\n%-22s %8s %8s %12s %10s\n", "partial solution", "points", "guards", "path [m]",
+              "time [s]");
+  std::size_t guards = 0;
+  double length = 0.0;
+  for (std::size_t k = 0; k < sol.partials.size(); ++k) {
+    const auto& part = sol.partials[k];
+    guards += part.plan.guards.size();
+    length += part.plan.path_length_m;
+    std::printf("#%-21zu %8zu %8zu %12.2f %10.2f\n", k + 1, part.plan.covered.size(),
+                part.plan.guards.size(), part.plan.path_length_m,
+                part.plan.guard_seconds + part.plan.trajectory_seconds + part.plan.tsp_seconds);
+  }
+  std::printf("%-22s %8zu %8zu %12.2f %10.2f\n", "total", sol.covered.size(), guards, length,
+              sol.total_s);
+  std::printf(
+      "\ncoverage %.1f %% (%zu of %zu target points), %zu partial solutions, %zu of %zu "
+      "candidate poses valid\n",
+      100.0 * sol.coverage(), sol.covered.size(), sol.target_count, sol.partials.size(), p.G.size(),
+      p.candidates_total);
+  std::printf(
+      "runtime [s]: reachability %.3f, guard sampling %.3f, trajectory planning %.3f, "
+      "TSP %.4f, map %.2f%s\n",
+      sol.reachability_s, sol.guard_sampling_s, sol.trajectory_planning_s, sol.tsp_s, p.map_seconds,
+      p.map_from_cache ? " (cached)" : " (built)");
+  if (sol.covered.empty()) {
+    std::printf(
+        "no target point is reachable from any candidate placement: check the "
+        "placements, the robot's reach and the task's standoff/tolerance\n");
+  }
+}
+}  // namespace
+
+void addPlanCommand(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<PlanOptions>();
+  auto* cmd = app.add_subcommand("plan", "plan base placements and coverage trajectories");
+  cmd->add_option("SCENARIO", opts->scenario, "scenario YAML")->required();
+  cmd->add_option("--seed", opts->seed, "random seed (default: the scenario's)");
+  cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)");
+  cmd->add_option("--out", opts->out, "output folder (default: out/<scenario name>)");
+  cmd->callback([opts, &exit_code] {
+    std::unique_ptr<tbb::global_control> limit;
+    if (opts->threads > 0) {
+      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    static_cast<std::size_t>(opts->threads));
+    }
+    const bool tty = ::isatty(2) != 0;
+    io::Scenario scenario = io::loadScenario(opts->scenario);
+    const std::string out = opts->out.empty() ? "out/" + scenario.name : opts->out;
+    const std::uint64_t seed = opts->seed.value_or(scenario.seed);
+    const auto status = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };
+    const io::PreparedScenario prepared = io::prepareScenario(std::move(scenario), seed, status);
+    std::fprintf(stderr, "%zu target points, %zu valid candidate poses\n", prepared.targets->size(),
+                 prepared.G.size());
+    const auto progress = [tty](const placement::Solution& s) {
+      std::fprintf(stderr, "%splacement %zu: coverage %.1f %% after %.1f s%s", tty ? "\r" : "",
+                   s.partials.size(), 100.0 * s.coverage(), s.total_s, tty ? "" : "\n");
+    };
+    const placement::Solution sol =
+        io::runPlanner(prepared, io::paperPlanners(prepared.scenario), progress);
+    if (tty) std::fprintf(stderr, "\n");
+    const auto file = std::filesystem::path(out) / "solution.json";
+    io::writeJson(file, io::solutionToJson(prepared, sol));
+    printSummary(prepared, sol);
+    std::printf("wrote %s\n", file.string().c_str());
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace placecover::app

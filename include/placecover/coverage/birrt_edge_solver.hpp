@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// The paper's edge planner: BiRRT (OMPL RRTConnect) + path shortening + dense re-validation.
+
+#include <memory>
+
+#include "placecover/coverage/coverage_planner.hpp"
+
+namespace placecover::coverage {
+
+/// Settings of BiRrtEdgeSolver.
+struct BiRrtEdgeSettings {
+  double time_limit = 1.0;       ///< s per edge
+  int simplification_steps = 0;  ///< random shortcut attempts per edge (0: the planner default)
+};
+
+/// EdgeSolver over motion::EdgePlanner, one planner per thread (created on first use).
+class BiRrtEdgeSolver : public EdgeSolver {
+ public:
+  explicit BiRrtEdgeSolver(BiRrtEdgeSettings settings = {});
+  ~BiRrtEdgeSolver() override;
+  EdgePath connect(const PlacementContext& ctx, const Eigen::VectorXd& from,
+                   const Eigen::VectorXd& to, std::uint64_t seed) const override;
+
+ private:
+  struct Pool;
+  BiRrtEdgeSettings settings_;
+  std::unique_ptr<Pool> pool_;
+};
+
+}  // namespace placecover::coverage

@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// Tour over the guard graph (the TSP step of Algorithm 3) behind a small interface.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace placecover::coverage {
+
+/// Orders the nodes of a complete metric graph into a closed tour.
+class TourSolver {
+ public:
+  virtual ~TourSolver() = default;
+  /// @param cost symmetric n x n metric (finite) cost matrix
+  /// @param start node the tour starts and ends at
+  /// @return node order starting with @p start, each node once (the return to start implied)
+  virtual std::vector<int> solve(const Eigen::MatrixXd& cost, int start) const = 0;
+};
+
+/// The paper's 2-approximation: minimum spanning tree (Boost.Graph Prim) and its preorder walk
+/// (children visited in ascending index order, so the result is deterministic).
+class MstTourSolver : public TourSolver {
+ public:
+  std::vector<int> solve(const Eigen::MatrixXd& cost, int start) const override;
+};
+
+/// Length of the closed tour @p order under @p cost.
+double tourCost(const Eigen::MatrixXd& cost, const std::vector<int>& order);
+
+/// All-pairs shortest path lengths (Floyd-Warshall) of a graph given as a cost matrix with
+/// +infinity for missing edges; @p next receives the successor matrix for path recovery.
+Eigen::MatrixXd metricClosure(const Eigen::MatrixXd& cost, Eigen::MatrixXi& next);
+
+/// Node sequence of the shortest path a -> b recovered from metricClosure's @p next.
+std::vector<int> shortestPath(const Eigen::MatrixXi& next, int a, int b);
+
+}  // namespace placecover::coverage

@@ -1,0 +1,64 @@
+#pragma once
+/// @file
+/// Scenario YAML (docs/scenario-format.md) -> Scenario.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "placecover/collision/collision_model.hpp"
+#include "placecover/coverage/coverage_types.hpp"
+#include "placecover/placement/candidates.hpp"
+#include "placecover/robot/robot_model.hpp"
+
+namespace placecover::io {
+
+/// A named target surface (world frame).
+struct TargetSurface {
+  std::string name;
+  geometry::TriangleMesh mesh;
+};
+
+/// Algorithm parameters (the paper's names; units in the comments).
+struct AlgorithmSettings {
+  int target_points = 1200;      ///< |T|
+  double lambda = 0.05;          ///< reachability-map quality threshold in [0, 1)
+  int n_guards = 10;             ///< guard candidates per sampled point
+  int f_max = 10;                ///< consecutive guard failures before stopping
+  double edge_time_limit = 1.0;  ///< s, per BiRRT edge
+  int simplification_steps = 0;  ///< OMPL shortcutting effort (0: OMPL's default)
+  int max_placements = 0;        ///< 0: no limit
+};
+
+/// How to obtain the reachability map.
+struct ReachabilitySource {
+  std::filesystem::path path;  ///< explicit map file; empty: use the cache
+  double resolution = 0.05;    ///< m
+  std::uint64_t samples = 1000000;
+  int directions = 48;
+  std::uint64_t seed = 0;
+};
+
+/// A loaded, validated scenario.
+struct Scenario {
+  std::string name;
+  std::filesystem::path file;
+  std::filesystem::path robot_file;
+  std::shared_ptr<const robot::RobotModel> robot;
+  std::vector<collision::EnvironmentMesh> environment;  ///< world frame
+  std::vector<TargetSurface> targets;                   ///< world frame
+  std::vector<Eigen::Isometry3d> explicit_poses;        ///< placements.poses
+  std::vector<placement::GroundRegion> regions;         ///< placements.grid
+  coverage::TaskSettings task;
+  AlgorithmSettings algorithm;
+  ReachabilitySource reachability;
+  std::uint64_t seed = 1;
+};
+
+/// Loads a scenario. @throws ParseError naming the file and key for any bad input: missing
+/// files, unknown keys, wrong types, non-finite or out-of-range values, empty targets, no
+/// placement given.
+Scenario loadScenario(const std::filesystem::path& path);
+
+}  // namespace placecover::io

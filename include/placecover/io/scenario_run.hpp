@@ -1,0 +1,52 @@
+#pragma once
+/// @file
+/// Turning a Scenario into a planning problem (collision model, validator, candidate poses,
+/// target points, reachability map) and running the combined planner on it.
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "placecover/io/scenario.hpp"
+#include "placecover/placement/combined_planner.hpp"
+#include "placecover/reachability/reachability_map.hpp"
+
+namespace placecover::io {
+
+/// A scenario ready to plan: everything built once and shared read-only.
+struct PreparedScenario {
+  Scenario scenario;
+  std::uint64_t seed = 1;
+  std::shared_ptr<const collision::CollisionModel> collision;
+  std::shared_ptr<const constraints::StateValidator> validator;
+  std::size_t candidates_total = 0;  ///< |G| before the transport-configuration filter
+  std::vector<Eigen::Isometry3d> G;  ///< valid candidate poses
+  std::shared_ptr<const coverage::TargetPoints> targets;
+  std::shared_ptr<const reachability::ReachabilityMap> map;
+  bool map_from_cache = false;
+  std::string map_file;
+  double map_seconds = 0.0;      ///< loading or building the map (s)
+  double prepare_seconds = 0.0;  ///< everything in prepareScenario (s)
+};
+
+/// Status lines for the user (stderr), e.g. "building reachability map ...".
+using StatusCallback = std::function<void(const std::string&)>;
+
+/// Builds the problem of @p scenario with target points drawn from @p seed.
+/// @throws Error when no candidate placement is valid in the transport configuration.
+PreparedScenario prepareScenario(Scenario scenario, std::uint64_t seed,
+                                 const StatusCallback& status = {});
+
+/// The paper-faithful planner pieces with the scenario's settings: Algorithm 4 guard sampler,
+/// BiRRT (OMPL RRTConnect) edges with shortening, MST-preorder tour.
+coverage::CoveragePlanners paperPlanners(const Scenario& scenario);
+
+/// Settings of Algorithm 1 from the scenario.
+placement::CombinedSettings combinedSettings(const Scenario& scenario, std::uint64_t seed);
+
+/// Runs Algorithm 1 on a prepared scenario.
+placement::Solution runPlanner(const PreparedScenario& prepared,
+                               const coverage::CoveragePlanners& planners,
+                               const placement::CombinedProgress& progress = {});
+
+}  // namespace placecover::io

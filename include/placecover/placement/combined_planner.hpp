@@ -1,0 +1,81 @@
+#pragma once
+/// @file
+/// The combined placement and coverage planner (the paper's Algorithm 1) and its Solution.
+
+#include <functional>
+#include <memory>
+
+#include "placecover/coverage/coverage_planner.hpp"
+#include "placecover/placement/reachability_relation.hpp"
+
+namespace placecover::placement {
+
+/// Picks the next placement from the current relation.
+class PlacementSelector {
+ public:
+  virtual ~PlacementSelector() = default;
+  /// Index into R.pose / R.sets of the pose to plan next (R is non-empty).
+  virtual std::size_t select(const ReachabilityRelation& R) const = 0;
+};
+
+/// The paper's greedy choice: most remaining reachable points; ties to the lowest pose index.
+class GreedyPlacementSelector : public PlacementSelector {
+ public:
+  std::size_t select(const ReachabilityRelation& R) const override;
+};
+
+/// Everything the combined planner needs.
+struct CombinedProblem {
+  std::shared_ptr<const constraints::StateValidator> validator;
+  const coverage::TargetPoints* targets = nullptr;
+  std::vector<Eigen::Isometry3d> G;  ///< candidate base poses (world)
+  const reachability::ReachabilityMap* map = nullptr;
+};
+
+/// Settings of Algorithm 1.
+struct CombinedSettings {
+  coverage::TaskSettings task;
+  RelationSettings relation;
+  std::uint64_t seed = 1;
+  int max_placements = 0;  ///< stop after this many partial solutions (0: no limit)
+};
+
+/// One base placement and its coverage trajectory.
+struct PartialSolution {
+  int pose_index = -1;  ///< into CombinedProblem::G
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  int reachable_points = 0;  ///< |R(p)| when the pose was chosen
+  coverage::CoveragePlan plan;
+  double elapsed_s = 0.0;         ///< planner wall time when this partial solution was done
+  std::size_t covered_total = 0;  ///< points covered by this and all earlier partial solutions
+};
+
+/// The planner's result.
+struct Solution {
+  std::vector<PartialSolution> partials;
+  std::vector<int> covered;  ///< all covered target ids, ascending
+  std::size_t target_count = 0;
+  std::vector<int> initial_counts;   ///< |R(p)| for every candidate of G before planning
+  std::size_t poses_considered = 0;  ///< greedy iterations (including ones covering nothing)
+  double reachability_s = 0.0;
+  double guard_sampling_s = 0.0;
+  double trajectory_planning_s = 0.0;
+  double tsp_s = 0.0;
+  double total_s = 0.0;
+  double coverage() const {
+    return target_count == 0 ? 0.0 : static_cast<double>(covered.size()) / target_count;
+  }
+};
+
+/// Called after each partial solution (for progress reporting).
+using CombinedProgress = std::function<void(const Solution&)>;
+
+/// Algorithm 1: R from the map (Alg. 2), then repeatedly plan the selected pose (Alg. 3/4),
+/// subtract the actually covered points from every R(p'), drop empty entries, until all points
+/// are covered or R is empty. Partial solutions that cover nothing are not recorded.
+Solution planCombined(const CombinedProblem& problem, const CombinedSettings& settings,
+                      const coverage::CoveragePlanners& planners,
+                      const PlacementSelector& selector = GreedyPlacementSelector(),
+                      const CombinedProgress& progress = {});
+
+}  // namespace placecover::placement

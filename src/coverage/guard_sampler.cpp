@@ -1,0 +1,109 @@
+#include "placecover/coverage/guard_sampler.hpp"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+#include "placecover/core/rng.hpp"
+
+namespace placecover::coverage {
+
+namespace {
+constexpr std::uint64_t kPickStream = 0x9001;
+constexpr std::uint64_t kCandidateStream = 0x9002;
+
+struct Scratch {
+  explicit Scratch(const constraints::StateValidator& v, const robot::IkSettings& ik_settings)
+      : validator_data(v), robot_data(v.robot()), ik(v.robot(), ik_settings) {}
+  constraints::ValidatorData validator_data;
+  robot::RobotData robot_data;
+  robot::IkSolver ik;
+  std::vector<int> hits;
+};
+
+struct Candidate {
+  Guard guard;
+  int new_points = 0;
+};
+}  // namespace
+
+Eigen::Vector3d toolFocus(const robot::RobotModel& model, const robot::RobotData& data,
+                          const Eigen::Isometry3d& X_WB, double standoff) {
+  const Eigen::Vector3d axis_B = data.X_BT.linear() * model.tool().axis_T;
+  return X_WB * (data.X_BT.translation() + standoff * axis_B);
+}
+
+std::vector<Guard> RandomGuardSampler::select(const PlacementContext& ctx,
+                                              const std::vector<int>& targets) const {
+  const auto& validator = *ctx.validator;
+  const auto& model = validator.robot();
+  const TargetPoints& T = *ctx.targets;
+  const double delta = ctx.task.coverage_radius;
+  const Eigen::Isometry3d X_BW = ctx.X_WB.inverse();
+  // 0 = not requested, 1 = requested and uncovered, 2 = requested and covered
+  std::vector<std::uint8_t> state(T.size(), 0);
+  for (int t : targets) state[static_cast<std::size_t>(t)] = 1;
+  std::vector<int> uncovered = targets;
+  tbb::enumerable_thread_specific<Scratch> scratch(
+      [&] { return Scratch(validator, settings_.ik); });
+  std::vector<Guard> guards;
+  int failures = 0;
+  const auto n_guards = static_cast<std::size_t>(std::max(1, settings_.n_guards));
+  for (std::uint64_t it = 0; !uncovered.empty() && failures < settings_.f_max; ++it) {
+    Rng pick(deriveSeed(ctx.seed, {ctx.stream, kPickStream, it}));
+    const int x = uncovered[pick.below(uncovered.size())];
+    const Eigen::Vector3d& p = T.p_W[static_cast<std::size_t>(x)];
+    const Eigen::Vector3d& n = T.n_W[static_cast<std::size_t>(x)];
+    std::vector<std::optional<Candidate>> candidates(n_guards);
+    tbb::parallel_for(std::size_t{0}, n_guards, [&](std::size_t c) {
+      Scratch& s = scratch.local();
+      Rng rng(deriveSeed(ctx.seed, {ctx.stream, kCandidateStream, it, c}));
+      const Eigen::Vector3d t1 = n.unitOrthogonal();
+      const Eigen::Vector3d t2 = n.cross(t1);
+      const double r = delta * settings_.sample_radius_fraction * std::sqrt(rng.uniform());
+      const double phi = 2.0 * std::numbers::pi * rng.uniform();
+      const Eigen::Vector3d p_sample = p + r * (std::cos(phi) * t1 + std::sin(phi) * t2);
+      robot::IkTarget target;
+      target.kind = robot::IkTaskKind::kPositionAxis;
+      target.p_BT = X_BW * (p_sample + ctx.task.standoff * n);
+      target.direction_B = X_BW.linear() * (-n);
+      target.axis_tolerance = ctx.task.normal_tolerance;
+      const auto accept = [&](const Eigen::VectorXd& q) {
+        return validator.isValid(s.validator_data, q, ctx.X_WB);
+      };
+      const robot::IkResult res = s.ik.solve(s.robot_data, target, model.transport(), rng, accept);
+      if (!res.ok()) return;
+      robot::toolForwardKinematics(model, s.robot_data, res.q);
+      Candidate cand;
+      cand.guard.q = res.q;
+      cand.guard.p_W = toolFocus(model, s.robot_data, ctx.X_WB, ctx.task.standoff);
+      T.index.radiusSearch(cand.guard.p_W, delta, s.hits);
+      for (int h : s.hits) {
+        const std::uint8_t st = state[static_cast<std::size_t>(h)];
+        if (st == 0) continue;
+        cand.guard.covered.push_back(h);
+        cand.new_points += st == 1 ? 1 : 0;
+      }
+      candidates[c] = std::move(cand);
+    });
+    std::optional<Candidate> best;
+    for (auto& c : candidates) {
+      if (c && c->new_points > 0 && (!best || c->new_points > best->new_points))
+        best = std::move(c);
+    }
+    if (!best) {
+      ++failures;
+      continue;
+    }
+    failures = 0;
+    for (int h : best->guard.covered) state[static_cast<std::size_t>(h)] = 2;
+    std::erase_if(uncovered, [&](int t) { return state[static_cast<std::size_t>(t)] == 2; });
+    guards.push_back(std::move(best->guard));
+  }
+  return guards;
+}
+
+}  // namespace placecover::coverage

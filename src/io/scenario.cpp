@@ -1,0 +1,197 @@
+#include "placecover/io/scenario.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "placecover/core/error.hpp"
+#include "placecover/geometry/se3.hpp"
+#include "placecover/io/robot_config.hpp"
+#include "placecover/io/yaml_util.hpp"
+
+namespace placecover::io {
+
+namespace {
+
+Eigen::Isometry3d readPose(const YamlNode& n) {
+  return geometry::poseFromXyzRpy(n.getVector3("xyz", Eigen::Vector3d::Zero()),
+                                  n.getVector3("rpy", Eigen::Vector3d::Zero()));
+}
+
+double positive(const YamlNode& n, const std::string& key, double fallback) {
+  const double v = n.getDouble(key, fallback);
+  if (!(v > 0.0)) n[key].fail("must be > 0, got " + std::to_string(v));
+  return v;
+}
+
+int atLeast(const YamlNode& n, const std::string& key, int fallback, int lo) {
+  const int v = n.getInt(key, fallback);
+  if (v < lo) n[key].fail("must be >= " + std::to_string(lo) + ", got " + std::to_string(v));
+  return v;
+}
+
+// A `box`, `mesh` or `rectangle` shape, posed by xyz/rpy, in the world frame.
+geometry::TriangleMesh readShape(const YamlNode& n, bool allow_rectangle) {
+  geometry::TriangleMesh mesh;
+  const int kinds = (n.has("box") ? 1 : 0) + (n.has("mesh") ? 1 : 0) + (n.has("rectangle") ? 1 : 0);
+  if (kinds != 1) {
+    n.fail(allow_rectangle ? "needs exactly one of 'box', 'mesh', 'rectangle' or 'part'"
+                           : "needs exactly one of 'box' or 'mesh'");
+  }
+  if (n.has("box")) {
+    const YamlNode b = n["box"];
+    b.allowOnly({"size"});
+    const Eigen::Vector3d size = b["size"].asVector3();
+    if ((size.array() <= 0.0).any()) b["size"].fail("every extent must be > 0");
+    mesh = geometry::makeBox(size);
+  } else if (n.has("mesh")) {
+    const auto file = n.dir() / n["mesh"].asString();
+    mesh = geometry::loadMesh(file, n.getVector3("scale", Eigen::Vector3d::Ones()));
+  } else {
+    if (!allow_rectangle) n.fail("'rectangle' is only allowed for targets");
+    const YamlNode r = n["rectangle"];
+    r.allowOnly({"size"});
+    const Eigen::Vector2d size = r["size"].asVector2();
+    if ((size.array() <= 0.0).any()) r["size"].fail("both extents must be > 0");
+    const double hx = size.x() / 2;
+    const double hy = size.y() / 2;
+    mesh.vertices = {{-hx, -hy, 0}, {hx, -hy, 0}, {hx, hy, 0}, {-hx, hy, 0}};
+    mesh.triangles = {{0, 1, 2}, {0, 2, 3}};  // normal +z of the rectangle frame
+  }
+  mesh.transform(readPose(n));
+  return mesh;
+}
+
+void readEnvironment(const YamlNode& root, Scenario& s) {
+  if (!root.has("environment")) return;
+  const YamlNode env = root["environment"];
+  if (!env.isSequence()) env.fail("expected a list");
+  for (std::size_t i = 0; i < env.size(); ++i) {
+    const YamlNode e = env.at(i);
+    e.allowOnly({"name", "box", "mesh", "scale", "xyz", "rpy"});
+    collision::EnvironmentMesh m;
+    m.name = e.getString("name", "environment_" + std::to_string(i));
+    m.mesh = readShape(e, false);
+    s.environment.push_back(std::move(m));
+  }
+}
+
+void readTargets(const YamlNode& root, Scenario& s) {
+  const YamlNode targets = root["targets"];
+  if (!targets.isSequence() || targets.size() == 0)
+    targets.fail("needs at least one target surface");
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const YamlNode t = targets.at(i);
+    t.allowOnly({"name", "box", "mesh", "rectangle", "part", "scale", "xyz", "rpy"});
+    TargetSurface surface;
+    surface.name = t.getString("name", "target_" + std::to_string(i));
+    if (t.has("part")) {
+      const std::string part = t["part"].asString();
+      bool found = false;
+      for (const auto& e : s.environment) {
+        if (e.name == part) {
+          surface.mesh = e.mesh;
+          found = true;
+        }
+      }
+      if (!found) t["part"].fail("no environment item is named '" + part + "'");
+    } else {
+      surface.mesh = readShape(t, true);
+    }
+    if (!(surface.mesh.area() > 0.0)) t.fail("target surface '" + surface.name + "' has no area");
+    s.targets.push_back(std::move(surface));
+  }
+}
+
+void readPlacements(const YamlNode& root, Scenario& s) {
+  const YamlNode p = root["placements"];
+  p.allowOnly({"poses", "grid"});
+  if (p.has("poses")) {
+    const YamlNode poses = p["poses"];
+    if (!poses.isSequence()) poses.fail("expected a list of [x, y, yaw]");
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const Eigen::Vector3d v = poses.at(i).asVector3();
+      s.explicit_poses.push_back(geometry::planarPose(v.x(), v.y(), v.z()));
+    }
+  }
+  if (p.has("grid")) {
+    const YamlNode grid = p["grid"];
+    if (!grid.isSequence()) grid.fail("expected a list of regions");
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      const YamlNode g = grid.at(i);
+      g.allowOnly({"min", "max", "spacing", "yaw_count", "yaw_offset"});
+      placement::GroundRegion r;
+      r.min = g["min"].asVector2();
+      r.max = g["max"].asVector2();
+      if ((r.max.array() < r.min.array()).any()) g["max"].fail("must be >= min on both axes");
+      r.spacing = positive(g, "spacing", 1.0);
+      r.yaw_count = atLeast(g, "yaw_count", 8, 1);
+      r.yaw_offset = g.getDouble("yaw_offset", 0.0);
+      s.regions.push_back(r);
+    }
+  }
+  if (s.explicit_poses.empty() && s.regions.empty()) {
+    p.fail("needs 'poses' or 'grid' with at least one placement");
+  }
+}
+
+void readSettings(const YamlNode& root, Scenario& s) {
+  if (root.has("task")) {
+    const YamlNode t = root["task"];
+    t.allowOnly({"coverage_radius", "normal_tolerance", "standoff"});
+    s.task.coverage_radius = positive(t, "coverage_radius", s.task.coverage_radius);
+    s.task.normal_tolerance = positive(t, "normal_tolerance", s.task.normal_tolerance);
+    if (s.task.normal_tolerance > std::numbers::pi) {
+      t["normal_tolerance"].fail("must be <= pi");
+    }
+    s.task.standoff = t.getDouble("standoff", s.task.standoff);
+    if (s.task.standoff < 0) t["standoff"].fail("must be >= 0");
+  }
+  if (root.has("algorithm")) {
+    const YamlNode a = root["algorithm"];
+    a.allowOnly({"target_points", "lambda", "n_guards", "f_max", "edge_time_limit",
+                 "simplification_steps", "max_placements"});
+    auto& al = s.algorithm;
+    al.target_points = atLeast(a, "target_points", al.target_points, 1);
+    al.lambda = a.getDouble("lambda", al.lambda);
+    if (al.lambda < 0.0 || al.lambda >= 1.0) a["lambda"].fail("must be in [0, 1)");
+    al.n_guards = atLeast(a, "n_guards", al.n_guards, 1);
+    al.f_max = atLeast(a, "f_max", al.f_max, 1);
+    al.edge_time_limit = positive(a, "edge_time_limit", al.edge_time_limit);
+    al.simplification_steps = atLeast(a, "simplification_steps", al.simplification_steps, 0);
+    al.max_placements = atLeast(a, "max_placements", al.max_placements, 0);
+  }
+  if (root.has("reachability")) {
+    const YamlNode r = root["reachability"];
+    r.allowOnly({"path", "resolution", "samples", "directions", "seed"});
+    if (r.has("path")) s.reachability.path = r.dir() / r["path"].asString();
+    s.reachability.resolution = positive(r, "resolution", s.reachability.resolution);
+    if (r.has("samples")) s.reachability.samples = r["samples"].asUint64();
+    s.reachability.directions = atLeast(r, "directions", s.reachability.directions, 1);
+    if (r.has("seed")) s.reachability.seed = r["seed"].asUint64();
+  }
+  if (root.has("seed")) s.seed = root["seed"].asUint64();
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::filesystem::path& path) {
+  const YamlNode root = YamlNode::loadFile(path);
+  root.allowOnly({"name", "robot", "seed", "environment", "targets", "placements", "task",
+                  "algorithm", "reachability"});
+  Scenario s;
+  s.file = path;
+  s.name = root.getString("name", path.parent_path().filename().string());
+  s.robot_file = root.dir() / root["robot"].asString();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(s.robot_file, ec)) {
+    root["robot"].fail("robot config '" + s.robot_file.string() + "' not found");
+  }
+  s.robot = loadRobotConfig(s.robot_file);
+  readEnvironment(root, s);
+  readTargets(root, s);
+  readPlacements(root, s);
+  readSettings(root, s);
+  return s;
+}
+
+}  // namespace placecover::io

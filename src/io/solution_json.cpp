@@ -1,0 +1,114 @@
+#include "placecover/io/solution_json.hpp"
+
+#include <cmath>
+
+#include "placecover/core/atomic_file.hpp"
+
+namespace placecover::io {
+
+namespace {
+nlohmann::json vec(const Eigen::VectorXd& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+nlohmann::json vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json pose(const Eigen::Isometry3d& X) {
+  const double yaw = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
+  const Eigen::Quaterniond q(X.linear());
+  return {{"x", X.translation().x()},
+          {"y", X.translation().y()},
+          {"z", X.translation().z()},
+          {"yaw", yaw},
+          {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
+}
+}  // namespace
+
+nlohmann::json solutionToJson(const PreparedScenario& p, const placement::Solution& sol) {
+  const auto& model = *p.scenario.robot;
+  nlohmann::json doc;
+  doc["format"] = "placecover-solution";
+  doc["version"] = 1;
+  doc["scenario"] = {{"name", p.scenario.name},
+                     {"file", p.scenario.file.string()},
+                     {"robot", model.name()},
+                     {"robot_file", p.scenario.robot_file.string()},
+                     {"seed", p.seed}};
+  std::size_t guards = 0;
+  double length = 0.0;
+  for (const auto& part : sol.partials) {
+    guards += part.plan.guards.size();
+    length += part.plan.path_length_m;
+  }
+  doc["metrics"] = {{"partial_solutions", sol.partials.size()},
+                    {"guards", guards},
+                    {"path_length_m", length},
+                    {"coverage", sol.coverage()},
+                    {"target_points", sol.target_count},
+                    {"covered_points", sol.covered.size()},
+                    {"candidate_poses", p.G.size()},
+                    {"candidate_poses_total", p.candidates_total},
+                    {"poses_considered", sol.poses_considered},
+                    {"runtime_s",
+                     {{"total", sol.total_s},
+                      {"reachability", sol.reachability_s},
+                      {"guard_sampling", sol.guard_sampling_s},
+                      {"trajectory_planning", sol.trajectory_planning_s},
+                      {"tsp", sol.tsp_s},
+                      {"map_load_or_build", p.map_seconds},
+                      {"setup", p.prepare_seconds}}}};
+  doc["joint_names"] = model.planningJointNames();
+  doc["transport"] = vec(model.transport());
+  nlohmann::json parts = nlohmann::json::array();
+  for (std::size_t k = 0; k < sol.partials.size(); ++k) {
+    const auto& part = sol.partials[k];
+    nlohmann::json gs = nlohmann::json::array();
+    for (const auto& g : part.plan.guards) {
+      gs.push_back({{"joints", vec(g.q)}, {"end_effector", vec3(g.p_W)}, {"covered", g.covered}});
+    }
+    nlohmann::json wps = nlohmann::json::array();
+    for (const auto& q : part.plan.trajectory) wps.push_back(vec(q));
+    parts.push_back({{"index", k},
+                     {"pose_index", part.pose_index},
+                     {"base_pose", pose(part.X_WB)},
+                     {"reachable_points", part.reachable_points},
+                     {"selected_guards", part.plan.selected_guards},
+                     {"guards", gs},
+                     {"trajectory",
+                      {{"joint_names", model.planningJointNames()},
+                       {"waypoints", wps},
+                       {"waypoint_guard", part.plan.waypoint_guard}}},
+                     {"path_length_m", part.plan.path_length_m},
+                     {"covered_points", part.plan.covered},
+                     {"covered_total", part.covered_total},
+                     {"elapsed_s", part.elapsed_s},
+                     {"edges_planned", part.plan.edges_planned},
+                     {"edges_solved", part.plan.edges_solved},
+                     {"runtime_s",
+                      {{"guard_sampling", part.plan.guard_seconds},
+                       {"trajectory_planning", part.plan.trajectory_seconds},
+                       {"tsp", part.plan.tsp_seconds}}}});
+  }
+  doc["partial_solutions"] = parts;
+  nlohmann::json targets = nlohmann::json::array();
+  for (std::size_t i = 0; i < p.targets->size(); ++i) {
+    targets.push_back({{"p", vec3(p.targets->p_W[i])}, {"n", vec3(p.targets->n_W[i])}});
+  }
+  doc["target_points"] = targets;
+  nlohmann::json cands = nlohmann::json::array();
+  for (std::size_t i = 0; i < p.G.size(); ++i) {
+    const auto& X = p.G[i];
+    cands.push_back({X.translation().x(), X.translation().y(),
+                     std::atan2(X.linear()(1, 0), X.linear()(0, 0)),
+                     sol.initial_counts.empty() ? 0 : sol.initial_counts[i]});
+  }
+  doc["candidate_poses"] = {{"columns", {"x", "y", "yaw", "initial_reachable"}}, {"rows", cands}};
+  return doc;
+}
+
+void writeJson(const std::filesystem::path& path, const nlohmann::json& doc) {
+  writeFileAtomic(path, doc.dump(1) + "\n");
+}
+
+}  // namespace placecover::io

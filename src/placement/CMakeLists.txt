@@ -1,0 +1,3 @@
+placecover_add_layer(placement
+  SOURCES candidates.cpp reachability_relation.cpp combined_planner.cpp
+  DEPS placecover::coverage placecover::reachability TBB::tbb)

@@ -1,0 +1,81 @@
+#include "placecover/placement/combined_planner.hpp"
+
+#include "placecover/core/timer.hpp"
+
+namespace placecover::placement {
+
+std::size_t GreedyPlacementSelector::select(const ReachabilityRelation& R) const {
+  std::size_t best = 0;
+  std::size_t best_count = 0;
+  for (std::size_t i = 0; i < R.sets.size(); ++i) {
+    const std::size_t c = R.sets[i].count();
+    if (c > best_count || (c == best_count && R.pose[i] < R.pose[best])) {
+      best = i;
+      best_count = c;
+    }
+  }
+  return best;
+}
+
+Solution planCombined(const CombinedProblem& problem, const CombinedSettings& settings,
+                      const coverage::CoveragePlanners& planners, const PlacementSelector& selector,
+                      const CombinedProgress& progress) {
+  Stopwatch total;
+  Solution sol;
+  const coverage::TargetPoints& T = *problem.targets;
+  sol.target_count = T.size();
+  Stopwatch sw;
+  ReachabilityRelation R =
+      reachabilityRelation(problem.G, T, *problem.map, settings.task, settings.relation);
+  sol.reachability_s = sw.seconds();
+  sol.initial_counts = R.initial_count;
+  Bitset covered(T.size());
+  while (!R.sets.empty() && covered.count() < T.size()) {
+    if (settings.max_placements > 0 &&
+        static_cast<int>(sol.partials.size()) >= settings.max_placements) {
+      break;
+    }
+    const std::size_t i = selector.select(R);
+    PartialSolution part;
+    part.pose_index = R.pose[i];
+    part.X_WB = problem.G[static_cast<std::size_t>(part.pose_index)];
+    part.reachable_points = static_cast<int>(R.sets[i].count());
+    coverage::PlacementContext ctx;
+    ctx.validator = problem.validator;
+    ctx.targets = &T;
+    ctx.X_WB = part.X_WB;
+    ctx.task = settings.task;
+    ctx.seed = settings.seed;
+    ctx.stream = static_cast<std::uint64_t>(part.pose_index);
+    part.plan = coverage::planCoverage(ctx, R.sets[i].ids(), planners);
+    ++sol.poses_considered;
+    sol.guard_sampling_s += part.plan.guard_seconds;
+    sol.trajectory_planning_s += part.plan.trajectory_seconds;
+    sol.tsp_s += part.plan.tsp_seconds;
+
+    Bitset now(T.size());
+    for (int t : part.plan.covered) now.set(static_cast<std::size_t>(t));
+    R.pose.erase(R.pose.begin() + static_cast<std::ptrdiff_t>(i));
+    R.sets.erase(R.sets.begin() + static_cast<std::ptrdiff_t>(i));
+    for (std::size_t k = R.sets.size(); k-- > 0;) {
+      R.sets[k].subtract(now);
+      if (R.sets[k].none()) {
+        R.sets.erase(R.sets.begin() + static_cast<std::ptrdiff_t>(k));
+        R.pose.erase(R.pose.begin() + static_cast<std::ptrdiff_t>(k));
+      }
+    }
+    if (part.plan.covered.empty()) continue;
+    for (int t : part.plan.covered) covered.set(static_cast<std::size_t>(t));
+    part.covered_total = covered.count();
+    part.elapsed_s = total.seconds();
+    sol.partials.push_back(std::move(part));
+    sol.covered = covered.ids();
+    sol.total_s = total.seconds();
+    if (progress) progress(sol);
+  }
+  sol.covered = covered.ids();
+  sol.total_s = total.seconds();
+  return sol;
+}
+
+}  // namespace placecover::placement
