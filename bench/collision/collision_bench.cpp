@@ -14,6 +14,7 @@
 #include "placecover/constraints/state_validator.hpp"
 #include "placecover/core/log.hpp"
 #include "placecover/core/rng.hpp"
+#include "placecover/io/robot_config.hpp"
 #include "placecover/robot/ik.hpp"
 #include "placecover/robot/kinematics.hpp"
 #include "placecover/robot/urdf_loader.hpp"
@@ -57,10 +58,11 @@ struct Scenario {
   std::vector<Eigen::VectorXd> configs;
 };
 
-Scenario makeScenario(const std::string& name, pc::robot::RobotDescription d, double wall_x) {
+Scenario makeScenario(const std::string& name, std::shared_ptr<const pc::robot::RobotModel> robot,
+                      double wall_x) {
   Scenario s;
   s.name = name;
-  s.robot = std::make_shared<const pc::robot::RobotModel>(std::move(d));
+  s.robot = std::move(robot);
   s.self = std::make_shared<const pc::collision::CollisionModel>(s.robot);  // default ACM
   s.wall = s.self->withEnvironment({{"wall", rippledWall(wall_x)}});
   pc::Rng rng(42);
@@ -69,8 +71,17 @@ Scenario makeScenario(const std::string& name, pc::robot::RobotDescription d, do
   return s;
 }
 
+Scenario makeScenario(const std::string& name, pc::robot::RobotDescription d, double wall_x) {
+  return makeScenario(name, std::make_shared<const pc::robot::RobotModel>(std::move(d)), wall_x);
+}
+
 std::vector<Scenario> makeScenarios() {
   std::vector<Scenario> out;
+  const auto robots = std::filesystem::path(PLACECOVER_SOURCE_DIR) / "robots";
+  out.push_back(
+      makeScenario("humanoid", pc::io::loadRobotConfig(robots / "humanoid/robot.yaml"), 0.6));
+  out.push_back(
+      makeScenario("manlift", pc::io::loadRobotConfig(robots / "manlift/robot.yaml"), 8.0));
   const auto dir = modelsDir();
   if (!std::filesystem::is_directory(dir)) {
     std::fprintf(stderr, "SKIPPED: models dir missing: %s\n", dir.c_str());
