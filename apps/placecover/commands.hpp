@@ -17,6 +17,9 @@ inline constexpr int kExitInternal = 3;
 void addRobotCommands(CLI::App& app, int& exit_code);
 void addReachmapCommands(CLI::App& app, int& exit_code);
 
+/// Adds `evaluate SCENARIO.yaml --runs N`.
+void addEvaluateCommand(CLI::App& app, int& exit_code);
+
 /// Adds `plan SCENARIO.yaml`.
 void addPlanCommand(CLI::App& app, int& exit_code);
 

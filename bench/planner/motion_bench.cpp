@@ -1,4 +1,5 @@
-// Edge planning (RRTConnect + shortening + dense re-validation) on the motion test scenes.
+// Edge planning (RRTConnect + shortcutting + dense re-validation) on the motion test scenes.
+// Counters are means per edge; "Time" is the wall time of one plan() call.
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -11,39 +12,52 @@ namespace {
 
 using namespace placecover;  // NOLINT(google-build-using-namespace)
 
-void reportEdge(benchmark::State& state, double failed, double samples, double checks,
-                double plan, double simplify, double revalidate, double length) {
-  const double n = static_cast<double>(state.iterations());
-  state.counters["failed"] = failed / n;
-  state.counters["samples"] = samples / n;
-  state.counters["checks"] = checks / n;
-  state.counters["plan_ms"] = 1e3 * plan / n;
-  state.counters["simplify_ms"] = 1e3 * simplify / n;
-  state.counters["revalidate_ms"] = 1e3 * revalidate / n;
-  state.counters["tool_m"] = length / n;
-}
+struct Totals {
+  double failed = 0, samples = 0, state_checks = 0, motion_checks = 0;
+  double plan = 0, shorten = 0, revalidate = 0, tool = 0, joint = 0;
 
+  void add(const motion::EdgeResult& r) {
+    failed += r.solved() ? 0.0 : 1.0;
+    samples += static_cast<double>(r.samples);
+    state_checks += static_cast<double>(r.validity_checks);
+    motion_checks += static_cast<double>(r.motion_checks);
+    plan += r.planning_time;
+    shorten += r.simplification_time;
+    revalidate += r.revalidation_time;
+    tool += r.tool_path_length;
+    joint += r.joint_path_length;
+  }
+
+  void report(benchmark::State& state) const {
+    const double n = static_cast<double>(state.iterations());
+    state.counters["failed"] = failed / n;
+    state.counters["samples"] = samples / n;
+    state.counters["state_chk"] = state_checks / n;
+    state.counters["motion_chk"] = motion_checks / n;
+    state.counters["plan_ms"] = 1e3 * plan / n;
+    state.counters["shorten_ms"] = 1e3 * shorten / n;
+    state.counters["reval_ms"] = 1e3 * revalidate / n;
+    state.counters["tool_m"] = tool / n;
+    state.counters["joint_rad"] = joint / n;
+  }
+};
+
+// Plans a -> b with a new seed per iteration.
 void runEdges(benchmark::State& state, const std::shared_ptr<const constraints::StateValidator>& v,
               const motion::EdgePlannerSettings& settings, const Eigen::VectorXd& a,
               const Eigen::VectorXd& b) {
   motion::EdgePlanner planner(v, settings);
   std::uint64_t seed = 0;
-  double failed = 0, samples = 0, checks = 0, plan = 0, simplify = 0, revalidate = 0, length = 0;
+  Totals totals;
   for (auto _ : state) {
     const motion::EdgeResult r = planner.plan(a, b, Eigen::Isometry3d::Identity(), seed++);
-    failed += r.solved() ? 0.0 : 1.0;
-    samples += static_cast<double>(r.samples);
-    checks += static_cast<double>(r.validity_checks + r.motion_checks);
-    plan += r.planning_time;
-    simplify += r.simplification_time;
-    revalidate += r.revalidation_time;
-    length += r.tool_path_length;
+    totals.add(r);
     benchmark::DoNotOptimize(r.waypoints.data());
   }
-  reportEdge(state, failed, samples, checks, plan, simplify, revalidate, length);
+  totals.report(state);
 }
 
-// Arg: 1 = shorten (default settings), 0 = raw RRTConnect path.
+// Arg: 1 = shorten (default settings), 0 = the raw RRTConnect path.
 void BM_EdgePlanarBlock(benchmark::State& state) {
   motion::EdgePlannerSettings s;
   s.shorten = state.range(0) != 0;
@@ -55,13 +69,10 @@ BENCHMARK(BM_EdgePlanarBlock)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 void BM_EdgePlanarNarrow(benchmark::State& state) {
   motion::EdgePlannerSettings s;
   s.shorten = state.range(0) != 0;
-  s.shortcut.max_attempts = static_cast<int>(state.range(1));
-  s.shortcut.max_failures = static_cast<int>(state.range(2));
-  s.shortcut.reduce_vertices = state.range(3) != 0;
   runEdges(state, motion_testing::narrowScene(), s, motion_testing::blockStart(),
            motion_testing::blockGoal());
 }
-BENCHMARK(BM_EdgePlanarNarrow)->ArgsProduct({{1}, {25, 50, 100}, {10, 30}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EdgePlanarNarrow)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_EdgePlanarDirect(benchmark::State& state) {
   runEdges(state, motion_testing::blockScene(), {}, motion_testing::blockStart(),
@@ -79,12 +90,9 @@ void BM_EdgePandaWall(benchmark::State& state) {
   motion::EdgePlannerSettings s;
   s.time_limit = 5.0;
   s.shorten = state.range(0) != 0;
-  s.shortcut.max_attempts = static_cast<int>(state.range(1));
-  s.shortcut.max_failures = static_cast<int>(state.range(2));
-  s.shortcut.reduce_vertices = state.range(3) != 0;
   runEdges(state, motion_testing::pandaScene(models), s, motion_testing::pandaLeft(),
            motion_testing::pandaRight());
 }
-BENCHMARK(BM_EdgePandaWall)->ArgsProduct({{1}, {25, 50, 100}, {10, 30}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EdgePandaWall)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -21,7 +21,10 @@ EdgePath BiRrtEdgeSolver::connect(const PlacementContext& ctx, const Eigen::Vect
   if (!planner || &planner->validator() != ctx.validator.get()) {
     motion::EdgePlannerSettings s;
     s.time_limit = settings_.time_limit;
-    if (settings_.simplification_steps > 0) s.shortcut.max_attempts = settings_.simplification_steps;
+    s.max_samples = settings_.max_samples;
+    s.revalidation_step = settings_.revalidation_step;
+    if (settings_.simplification_steps > 0)
+      s.shortcut.max_attempts = settings_.simplification_steps;
     planner = std::make_unique<motion::EdgePlanner>(ctx.validator, s);
   }
   const motion::EdgeResult r = planner->plan(from, to, ctx.X_WB, seed);

@@ -5,5 +5,5 @@ placecover_add_layer(io
   SOURCES yaml_util.cpp robot_config.cpp
   DEPS placecover::robot yaml-cpp)
 placecover_add_layer(io_plan
-  SOURCES scenario.cpp scenario_run.cpp solution_json.cpp
+  SOURCES scenario.cpp scenario_run.cpp solution_json.cpp evaluation.cpp
   DEPS placecover::io placecover::placement placecover::collision nlohmann_json::nlohmann_json)

@@ -148,17 +148,21 @@ void readSettings(const YamlNode& root, Scenario& s) {
   }
   if (root.has("algorithm")) {
     const YamlNode a = root["algorithm"];
-    a.allowOnly({"target_points", "lambda", "n_guards", "f_max", "edge_time_limit",
-                 "simplification_steps", "max_placements"});
+    a.allowOnly({"target_points", "lambda", "orientation_aware", "n_guards", "f_max",
+                 "edge_time_limit", "simplification_steps", "max_placements", "edge_max_samples",
+                 "edge_check_step"});
     auto& al = s.algorithm;
     al.target_points = atLeast(a, "target_points", al.target_points, 1);
     al.lambda = a.getDouble("lambda", al.lambda);
     if (al.lambda < 0.0 || al.lambda >= 1.0) a["lambda"].fail("must be in [0, 1)");
+    al.orientation_aware = a.getBool("orientation_aware", al.orientation_aware);
     al.n_guards = atLeast(a, "n_guards", al.n_guards, 1);
     al.f_max = atLeast(a, "f_max", al.f_max, 1);
     al.edge_time_limit = positive(a, "edge_time_limit", al.edge_time_limit);
     al.simplification_steps = atLeast(a, "simplification_steps", al.simplification_steps, 0);
     al.max_placements = atLeast(a, "max_placements", al.max_placements, 0);
+    if (a.has("edge_max_samples")) al.edge_max_samples = a["edge_max_samples"].asUint64();
+    al.edge_check_step = positive(a, "edge_check_step", al.edge_check_step);
   }
   if (root.has("reachability")) {
     const YamlNode r = root["reachability"];

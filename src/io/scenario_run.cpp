@@ -85,6 +85,8 @@ coverage::CoveragePlanners paperPlanners(const Scenario& s) {
   coverage::BiRrtEdgeSettings es;
   es.time_limit = s.algorithm.edge_time_limit;
   es.simplification_steps = s.algorithm.simplification_steps;
+  es.max_samples = s.algorithm.edge_max_samples;
+  es.revalidation_step = s.algorithm.edge_check_step;
   planners.edges = std::make_shared<const coverage::BiRrtEdgeSolver>(es);
   planners.tour = std::make_shared<const coverage::MstTourSolver>();
   return planners;
@@ -94,6 +96,7 @@ placement::CombinedSettings combinedSettings(const Scenario& s, std::uint64_t se
   placement::CombinedSettings cs;
   cs.task = s.task;
   cs.relation.lambda = s.algorithm.lambda;
+  cs.relation.use_orientation = s.algorithm.orientation_aware;
   cs.seed = seed;
   cs.max_placements = s.algorithm.max_placements;
   return cs;

@@ -1,13 +1,16 @@
 #include "placecover/motion/edge_planner.hpp"
 
-#include <chrono>
-#include <cmath>
-#include <mutex>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
 #include <string>
 
 #include "ompl_glue.hpp"
@@ -86,7 +89,7 @@ struct EdgePlanner::Impl {
   std::shared_ptr<ob::RealVectorStateSpace> space;
   ob::SpaceInformationPtr si;
   std::shared_ptr<og::RRTConnect> rrt;
-  Eigen::VectorXd clamped;  ///< scratch: an endpoint clamped into the limit box
+  Eigen::VectorXd clamped;           ///< scratch: an endpoint clamped into the limit box
   ob::State* start_state = nullptr;  ///< OMPL copies of the (clamped) endpoints
   ob::State* goal_state = nullptr;
   og::PathGeometric* solution = nullptr;
@@ -98,7 +101,8 @@ EdgePlanner::Impl::Impl(std::shared_ptr<const constraints::StateValidator> v,
     : validator(std::move(v)), settings(s), ctx(*validator) {
   const robot::RobotModel& robot = validator->robot();
   const int n = robot.numPlanning();
-  if (n <= 0) throw InvalidArgument("EdgePlanner: robot '" + robot.name() + "' has no planning joints");
+  if (n <= 0)
+    throw InvalidArgument("EdgePlanner: robot '" + robot.name() + "' has no planning joints");
   space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(n));
   ob::RealVectorBounds bounds(static_cast<unsigned int>(n));
   for (int i = 0; i < n; ++i) {
@@ -152,9 +156,8 @@ bool EdgePlanner::Impl::checkEndpoints(const Eigen::VectorXd& from, const Eigen:
   const double tol = std::max(validator->settings().limit_tolerance, 1e-9);
   for (int which = 0; which < 2; ++which) {
     const Eigen::VectorXd& q = which == 0 ? from : to;
-    constraints::Validity v = robot.withinLimits(q, tol)
-                                  ? validator->check(ctx.data, q, ctx.X_WB)
-                                  : constraints::Validity::kJointLimits;
+    constraints::Validity v = robot.withinLimits(q, tol) ? validator->check(ctx.data, q, ctx.X_WB)
+                                                         : constraints::Validity::kJointLimits;
     if (v != constraints::Validity::kValid) {
       r.status = which == 0 ? EdgeStatus::kInvalidStart : EdgeStatus::kInvalidGoal;
       r.endpoint = v;
@@ -177,9 +180,8 @@ bool EdgePlanner::Impl::search(const Eigen::VectorXd& from, const Eigen::VectorX
   rrt->setProblemDefinition(pdef);
 
   using Clock = std::chrono::steady_clock;
-  const auto deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(settings.time_limit));
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(settings.time_limit));
   const std::uint64_t max_samples = settings.max_samples;
   const detail::PlanContext* c = &ctx;
   const ob::PlannerTerminationCondition ptc([c, deadline, max_samples] {
@@ -221,8 +223,7 @@ EdgeResult EdgePlanner::Impl::plan(const Eigen::VectorXd& from, const Eigen::Vec
     r.planning_time = clock.seconds();
     return r;
   }
-  if (settings.try_direct &&
-      validatePath(*validator, ctx.data, JointPath{from, to}, X_WB, step)) {
+  if (settings.try_direct && validatePath(*validator, ctx.data, JointPath{from, to}, X_WB, step)) {
     r.direct = true;
     r.planning_time = clock.seconds();
     clock.reset();
@@ -234,14 +235,10 @@ EdgeResult EdgePlanner::Impl::plan(const Eigen::VectorXd& from, const Eigen::Vec
   }
   const bool found = search(from, to, r);
   r.samples = ctx.samples;
-  r.planning_time = clock.seconds();
-  if (!found) {
-    r.validity_checks = ctx.checks;
-    r.motion_checks = ctx.motions;
-    return r;
-  }
   r.validity_checks = ctx.checks;
   r.motion_checks = ctx.motions;
+  r.planning_time = clock.seconds();
+  if (!found) return r;
   JointPath raw = detail::toJointPath(*solution, from, to);
   r.raw_waypoints = raw.size();
   r.raw_joint_path_length = jointPathLength(raw);

@@ -3,15 +3,16 @@
 // motion validator calling the one StateValidator, and a state sampler drawing from
 // placecover::Rng.
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-#include <cstdint>
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
 
 #include "placecover/constraints/state_validator.hpp"
 #include "placecover/core/rng.hpp"
@@ -28,16 +29,16 @@ struct PlanContext {
 
   const constraints::StateValidator& validator;
   constraints::ValidatorData data;
-  Eigen::VectorXd q;  ///< scratch: the state being checked
+  Eigen::VectorXd q;     ///< scratch: the state being checked
   Eigen::VectorXd a, b;  ///< scratch: motion ends
   /// Largest per-joint change between states checked along a motion (rad or m).
   double motion_step = 0.05;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  std::uint64_t seed = 0;           ///< seed of the current edge
-  std::uint64_t samplers = 0;       ///< samplers allocated for the current edge
-  std::uint64_t samples = 0;        ///< samples drawn for the current edge
-  std::uint64_t checks = 0;         ///< state checks (ValidatorChecker) for the current edge
-  std::uint64_t motions = 0;        ///< motion checks for the current edge
+  std::uint64_t seed = 0;      ///< seed of the current edge
+  std::uint64_t samplers = 0;  ///< samplers allocated for the current edge
+  std::uint64_t samples = 0;   ///< samples drawn for the current edge
+  std::uint64_t checks = 0;    ///< state checks (ValidatorChecker) for the current edge
+  std::uint64_t motions = 0;   ///< motion checks for the current edge
 
   /// Resets the per-edge counters and sets the seed and base pose.
   void begin(std::uint64_t edge_seed, const Eigen::Isometry3d& base_pose);

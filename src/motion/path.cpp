@@ -80,10 +80,9 @@ long firstInvalidSample(const constraints::StateValidator& validator,
                        });
 }
 
-bool validateSegment(const constraints::StateValidator& validator,
-                     constraints::ValidatorData& data, const Eigen::VectorXd& a,
-                     const Eigen::VectorXd& b, const Eigen::Isometry3d& X_WB, double step,
-                     Eigen::VectorXd& scratch) {
+bool validateSegment(const constraints::StateValidator& validator, constraints::ValidatorData& data,
+                     const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                     const Eigen::Isometry3d& X_WB, double step, Eigen::VectorXd& scratch) {
   const Eigen::Index n = validator.robot().numPlanning();
   checkSize("validateSegment", a, n, 0);
   checkSize("validateSegment", b, n, 1);
@@ -119,8 +118,8 @@ bool validatePath(const constraints::StateValidator& validator, constraints::Val
   return true;
 }
 
-double toolPathLength(const robot::RobotModel& model, robot::RobotData& data,
-                      const JointPath& path, double step) {
+double toolPathLength(const robot::RobotModel& model, robot::RobotData& data, const JointPath& path,
+                      double step) {
   double length = 0.0;
   bool first = true;
   Eigen::Vector3d prev = Eigen::Vector3d::Zero();

@@ -43,7 +43,8 @@ class Shortcutter {
     for (std::size_t i = 0; i + 2 < path_.size(); ++i) {
       for (std::size_t j = path_.size() - 1; j >= i + 2; --j) {
         if (segmentValid(path_[i], path_[j])) {
-          path_.erase(path_.begin() + static_cast<long>(i + 1), path_.begin() + static_cast<long>(j));
+          path_.erase(path_.begin() + static_cast<long>(i + 1),
+                      path_.begin() + static_cast<long>(j));
           removed += static_cast<int>(j - i - 1);
           break;
         }

@@ -57,12 +57,13 @@ TEST(EdgePlanner, FindsValidPathAroundObstacle) {
   EXPECT_GT(r.validity_checks, 0U);
   EXPECT_GT(r.planning_time, 0.0);
   EXPECT_GE(r.simplification_time, 0.0);
-  std::printf("block scene: %zu raw -> %zu waypoints, joint length %.3f -> %.3f rad, tool %.3f m, "
-              "%llu samples, %llu checks, plan %.2f ms, simplify %.2f ms, revalidate %.2f ms\n",
-              r.raw_waypoints, r.waypoints.size(), r.raw_joint_path_length, r.joint_path_length,
-              r.tool_path_length, static_cast<unsigned long long>(r.samples),
-              static_cast<unsigned long long>(r.validity_checks), 1e3 * r.planning_time,
-              1e3 * r.simplification_time, 1e3 * r.revalidation_time);
+  std::printf(
+      "block scene: %zu raw -> %zu waypoints, joint length %.3f -> %.3f rad, tool %.3f m, "
+      "%llu samples, %llu checks, plan %.2f ms, simplify %.2f ms, revalidate %.2f ms\n",
+      r.raw_waypoints, r.waypoints.size(), r.raw_joint_path_length, r.joint_path_length,
+      r.tool_path_length, static_cast<unsigned long long>(r.samples),
+      static_cast<unsigned long long>(r.validity_checks), 1e3 * r.planning_time,
+      1e3 * r.simplification_time, 1e3 * r.revalidation_time);
 }
 
 TEST(EdgePlanner, ShorteningNeverLengthensAndPathsStayValidOverSeeds) {
@@ -110,7 +111,8 @@ TEST(EdgePlanner, NeverReturnsAPathThatFailsDenseRevalidation) {
     if (r.solved()) {
       ++solved;
       if (!r.simplified) ++fallback;
-      EXPECT_TRUE(validatePath(*validator, data, r.waypoints, kIdentity, settings.revalidation_step))
+      EXPECT_TRUE(
+          validatePath(*validator, data, r.waypoints, kIdentity, settings.revalidation_step))
           << "seed " << seed;
     } else {
       ++failed;
@@ -140,9 +142,10 @@ TEST(EdgePlanner, NarrowPassageOverSeeds) {
     plan += r.planning_time;
     simplify += r.simplification_time;
   }
-  std::printf("narrow scene, %d seeds: mean joint length %.3f -> %.3f rad, plan %.2f ms, "
-              "shorten %.2f ms\n",
-              n, raw / n, shortened / n, 1e3 * plan / n, 1e3 * simplify / n);
+  std::printf(
+      "narrow scene, %d seeds: mean joint length %.3f -> %.3f rad, plan %.2f ms, "
+      "shorten %.2f ms\n",
+      n, raw / n, shortened / n, 1e3 * plan / n, 1e3 * simplify / n);
   EXPECT_LT(shortened, 0.8 * raw);
 }
 
@@ -310,11 +313,12 @@ TEST(EdgePlanner, PandaAroundAWall) {
   EXPECT_LE(r.joint_path_length, r.raw_joint_path_length + 1e-9);
   const EdgeResult again = planner.plan(a, b, kIdentity, 11);
   EXPECT_TRUE(samePath(again.waypoints, r.waypoints));
-  std::printf("panda wall: %zu raw -> %zu waypoints, joint %.3f -> %.3f rad, tool %.3f m, "
-              "%llu samples, plan %.2f ms, simplify %.2f ms, revalidate %.2f ms\n",
-              r.raw_waypoints, r.waypoints.size(), r.raw_joint_path_length, r.joint_path_length,
-              r.tool_path_length, static_cast<unsigned long long>(r.samples),
-              1e3 * r.planning_time, 1e3 * r.simplification_time, 1e3 * r.revalidation_time);
+  std::printf(
+      "panda wall: %zu raw -> %zu waypoints, joint %.3f -> %.3f rad, tool %.3f m, "
+      "%llu samples, plan %.2f ms, simplify %.2f ms, revalidate %.2f ms\n",
+      r.raw_waypoints, r.waypoints.size(), r.raw_joint_path_length, r.joint_path_length,
+      r.tool_path_length, static_cast<unsigned long long>(r.samples), 1e3 * r.planning_time,
+      1e3 * r.simplification_time, 1e3 * r.revalidation_time);
 }
 
 }  // namespace

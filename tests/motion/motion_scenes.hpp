@@ -135,12 +135,11 @@ inline std::shared_ptr<const robot::RobotModel> loadPanda(const std::filesystem:
   return std::make_shared<const robot::RobotModel>(std::move(d));
 }
 
-/// Panda scene: a 0.5 x 0.1 x 0.6 m wall at (0.55, 0, 0.45) between pandaLeft() and
+/// Panda scene: a 0.3 x 0.05 x 0.5 m wall at (0.55, 0, 0.45) between pandaLeft() and
 /// pandaRight(), whose straight joint line sweeps the hand through it.
 inline std::shared_ptr<const constraints::StateValidator> pandaScene(
     const std::filesystem::path& models) {
-  return makeValidator(loadPanda(models),
-                       {boxObstacle("wall", {0.3, 0.05, 0.5}, {0.55, 0, 0.45})});
+  return makeValidator(loadPanda(models), {boxObstacle("wall", {0.3, 0.05, 0.5}, {0.55, 0, 0.45})});
 }
 inline Eigen::VectorXd pandaLeft() {
   Eigen::VectorXd q(7);

@@ -12,7 +12,7 @@ const Eigen::Isometry3d kIdentity = Eigen::Isometry3d::Identity();
 
 // A valid detour around the block: fold, swing, unfold, with redundant zig-zag waypoints.
 JointPath detour() {
-  return {motion_testing::blockStart(),  Eigen::Vector3d(-1.2, 1.0, 0.5),
+  return {motion_testing::blockStart(),    Eigen::Vector3d(-1.2, 1.0, 0.5),
           Eigen::Vector3d(-1.0, 2.2, 1.2), Eigen::Vector3d(-0.5, 2.0, 1.0),
           Eigen::Vector3d(0.0, 2.3, 0.8),  Eigen::Vector3d(0.6, 2.0, 1.1),
           Eigen::Vector3d(1.2, 2.2, 1.0),  Eigen::Vector3d(1.1, 0.9, 0.2),

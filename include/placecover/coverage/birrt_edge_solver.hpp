@@ -2,6 +2,7 @@
 /// @file
 /// The paper's edge planner: BiRRT (OMPL RRTConnect) + path shortening + dense re-validation.
 
+#include <cstdint>
 #include <memory>
 
 #include "placecover/coverage/coverage_planner.hpp"
@@ -12,6 +13,10 @@ namespace placecover::coverage {
 struct BiRrtEdgeSettings {
   double time_limit = 1.0;       ///< s per edge
   int simplification_steps = 0;  ///< random shortcut attempts per edge (0: the planner default)
+  /// Sample budget per edge: a deterministic stop, so results do not depend on machine speed
+  /// (0: time limit only).
+  std::uint64_t max_samples = 20000;
+  double revalidation_step = 0.01;  ///< rad (or m): largest joint change between checked states
 };
 
 /// EdgeSolver over motion::EdgePlanner, one planner per thread (created on first use).

@@ -71,15 +71,15 @@ struct EdgeResult {
   double joint_path_length = 0.0;  ///< Euclidean joint-space length (jointPathLength)
   /// Joint-space length of the unshortened search path (= joint_path_length when direct).
   double raw_joint_path_length = 0.0;
-  std::size_t raw_waypoints = 0;    ///< states of the unshortened search path
-  bool direct = false;              ///< the straight segment was valid (no search ran)
-  bool simplified = false;  ///< the shortened path passed re-validation and is returned
-  std::uint64_t samples = 0;        ///< random samples drawn by the search
+  std::size_t raw_waypoints = 0;      ///< states of the unshortened search path
+  bool direct = false;                ///< the straight segment was valid (no search ran)
+  bool simplified = false;            ///< the shortened path passed re-validation and is returned
+  std::uint64_t samples = 0;          ///< random samples drawn by the search
   std::uint64_t validity_checks = 0;  ///< single-state checks made by the search
   std::uint64_t motion_checks = 0;    ///< segment checks made by the search
-  double planning_time = 0.0;        ///< s, endpoint checks + direct check + RRTConnect
-  double simplification_time = 0.0;  ///< s, path shortening (shortcutPath)
-  double revalidation_time = 0.0;    ///< s, dense re-validation and tool path length
+  double planning_time = 0.0;         ///< s, endpoint checks + direct check + RRTConnect
+  double simplification_time = 0.0;   ///< s, path shortening (shortcutPath)
+  double revalidation_time = 0.0;     ///< s, dense re-validation and tool path length
 
   /// status == kSolved.
   bool solved() const { return status == EdgeStatus::kSolved; }

@@ -26,10 +26,9 @@ int segmentSteps(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step
 /// exactly; @p a itself is not checked. Checks in bisection order (coarse to fine) so a
 /// blocked segment fails early. @p scratch is resized to the configuration size if needed.
 /// @throws InvalidArgument when @p step <= 0 or the sizes differ from the robot's
-bool validateSegment(const constraints::StateValidator& validator,
-                     constraints::ValidatorData& data, const Eigen::VectorXd& a,
-                     const Eigen::VectorXd& b, const Eigen::Isometry3d& X_WB, double step,
-                     Eigen::VectorXd& scratch);
+bool validateSegment(const constraints::StateValidator& validator, constraints::ValidatorData& data,
+                     const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                     const Eigen::Isometry3d& X_WB, double step, Eigen::VectorXd& scratch);
 
 /// True when every waypoint and every interpolated configuration on every segment is valid
 /// (StateValidator::check == kValid) with the base at @p X_WB. Segments are sampled at
@@ -50,8 +49,8 @@ long firstInvalidSample(const constraints::StateValidator& validator,
 /// the same dense samples as validatePath, summing |p_BT(i+1) - p_BT(i)|. Independent of the
 /// base pose. 0 for fewer than two waypoints.
 /// @throws InvalidArgument when @p step <= 0 or a waypoint has the wrong size
-double toolPathLength(const robot::RobotModel& model, robot::RobotData& data,
-                      const JointPath& path, double step);
+double toolPathLength(const robot::RobotModel& model, robot::RobotData& data, const JointPath& path,
+                      double step);
 
 /// Euclidean joint-space length of @p path: sum of |q(i+1) - q(i)|_2 (mixed rad / m).
 double jointPathLength(const JointPath& path);

@@ -20,7 +20,7 @@ struct ShortcutSettings {
   /// waypoint that a valid segment reaches, dropping the waypoints in between.
   bool reduce_vertices = true;
   /// Random partial shortcuts: attempts to join two random points along the path (0 = none).
-  int max_attempts = 100;
+  int max_attempts = 50;
   /// Stop after this many consecutive failed attempts (0 = never stop early).
   int max_failures = 30;
   /// Joint-space length (rad or m) an accepted shortcut must save; > 0.

@@ -1,0 +1,90 @@
+// `placecover evaluate SCENARIO.yaml --runs N [--seed S] [--threads N] [--out DIR]`.
+#include <tbb/global_control.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "commands.hpp"
+#include "placecover/core/atomic_file.hpp"
+#include "placecover/io/evaluation.hpp"
+#include "placecover/io/solution_json.hpp"
+
+namespace placecover::app {
+
+namespace {
+struct EvaluateOptions {
+  std::string scenario;
+  int runs = 10;
+  std::optional<std::uint64_t> seed;
+  int threads = 0;
+  std::string out;
+};
+
+std::string figureCsv(const nlohmann::json& summary) {
+  std::string out = "partial_solutions,coverage_mean,coverage_std\n";
+  const auto& f = summary["fig7"];
+  char buf[96];
+  for (std::size_t i = 0; i < f["k"].size(); ++i) {
+    std::snprintf(buf, sizeof(buf), "%d,%.6f,%.6f\n", f["k"][i].get<int>(),
+                  f["mean"][i].get<double>(), f["std"][i].get<double>());
+    out += buf;
+  }
+  return out;
+}
+
+void printTable(const nlohmann::json& summary) {
+  std::printf("\n%-32s %14s %14s\n", "metric", "mean", "std");
+  for (const auto& field : io::metricFields()) {
+    const auto& ms = summary["metrics"][field.first];
+    std::printf("%-32s %14.4f %14.4f\n", field.first.c_str(), ms["mean"].get<double>(),
+                ms["std"].get<double>());
+  }
+}
+}  // namespace
+
+void addEvaluateCommand(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<EvaluateOptions>();
+  auto* cmd = app.add_subcommand("evaluate", "run the planner N times with seeds S, S+1, ...");
+  cmd->add_option("SCENARIO", opts->scenario, "scenario YAML")->required();
+  cmd->add_option("--runs", opts->runs, "number of runs")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", opts->seed, "first seed (default: the scenario's)");
+  cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)");
+  cmd->add_option("--out", opts->out, "output folder (default: out/<scenario name>-eval)");
+  cmd->callback([opts, &exit_code] {
+    std::unique_ptr<tbb::global_control> limit;
+    if (opts->threads > 0) {
+      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    static_cast<std::size_t>(opts->threads));
+    }
+    const io::Scenario scenario = io::loadScenario(opts->scenario);
+    const std::filesystem::path out =
+        opts->out.empty() ? "out/" + scenario.name + "-eval" : opts->out;
+    const std::uint64_t first = opts->seed.value_or(scenario.seed);
+    const auto planners = io::paperPlanners(scenario);
+    std::vector<io::RunMetrics> runs;
+    for (int i = 0; i < opts->runs; ++i) {
+      const std::uint64_t seed = first + static_cast<std::uint64_t>(i);
+      const io::PreparedScenario prepared = io::prepareScenario(scenario, seed);
+      const placement::Solution sol = io::runPlanner(prepared, planners);
+      runs.push_back(io::runMetrics(sol, seed));
+      if (i == 0)
+        io::writeJson(out / "run_000" / "solution.json", io::solutionToJson(prepared, sol));
+      std::fprintf(stderr,
+                   "run %d/%d (seed %llu): %zu partial solutions, coverage %.1f %%, %.1f s\n",
+                   i + 1, opts->runs, static_cast<unsigned long long>(seed), sol.partials.size(),
+                   100.0 * sol.coverage(), sol.total_s);
+    }
+    const nlohmann::json summary = io::summaryToJson(scenario, runs, "run_000/solution.json");
+    writeFileAtomic(out / "runs.csv", io::runsCsv(runs));
+    writeFileAtomic(out / "fig7.csv", figureCsv(summary));
+    io::writeJson(out / "summary.json", summary);
+    printTable(summary);
+    std::printf("wrote %s/{summary.json,runs.csv,fig7.csv,run_000/solution.json}\n",
+                out.string().c_str());
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace placecover::app

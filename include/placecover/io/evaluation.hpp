@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// Repeated seeded runs of the planner on one scenario and their statistics (the paper's
+/// Table III, Figs. 7 and 8).
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "placecover/io/scenario_run.hpp"
+
+namespace placecover::io {
+
+/// The metrics of one run.
+struct RunMetrics {
+  std::uint64_t seed = 0;
+  double partial_solutions = 0;
+  double guards = 0;
+  double path_length_m = 0;
+  double coverage = 0;  ///< 0..1
+  double covered_points = 0;
+  double runtime_total_s = 0;
+  double runtime_reachability_s = 0;
+  double runtime_guard_sampling_s = 0;
+  double runtime_trajectory_planning_s = 0;
+  double runtime_tsp_s = 0;
+  std::vector<double> coverage_after;  ///< coverage after partial solution k (k = 1, 2, ...)
+  std::vector<double> elapsed_after;   ///< planner time (s) after partial solution k
+};
+
+/// Metrics of @p sol.
+RunMetrics runMetrics(const placement::Solution& sol, std::uint64_t seed);
+
+/// Names and accessors of the scalar metrics, in CSV / table order.
+const std::vector<std::pair<std::string, double RunMetrics::*>>& metricFields();
+
+/// Mean and (sample) standard deviation.
+struct MeanStd {
+  double mean = 0;
+  double std = 0;
+};
+MeanStd meanStd(const std::vector<double>& values);
+
+/// One CSV row per run, with a header line.
+std::string runsCsv(const std::vector<RunMetrics>& runs);
+
+/// summary.json: format "placecover-evaluation", mean/std of every metric, Fig. 7 (coverage after
+/// k partial solutions, runs that stopped earlier keep their final coverage) and Fig. 8 data
+/// (runtime, coverage after every partial solution of every run), and @p first_solution (the
+/// relative path of one run's solution.json).
+nlohmann::json summaryToJson(const Scenario& scenario, const std::vector<RunMetrics>& runs,
+                             const std::string& first_solution);
+
+}  // namespace placecover::io

@@ -1,0 +1,127 @@
+#include "placecover/io/evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace placecover::io {
+
+RunMetrics runMetrics(const placement::Solution& sol, std::uint64_t seed) {
+  RunMetrics m;
+  m.seed = seed;
+  m.partial_solutions = static_cast<double>(sol.partials.size());
+  for (const auto& part : sol.partials) {
+    m.guards += static_cast<double>(part.plan.guards.size());
+    m.path_length_m += part.plan.path_length_m;
+    m.coverage_after.push_back(sol.target_count == 0 ? 0.0
+                                                     : static_cast<double>(part.covered_total) /
+                                                           static_cast<double>(sol.target_count));
+    m.elapsed_after.push_back(part.elapsed_s);
+  }
+  m.coverage = sol.coverage();
+  m.covered_points = static_cast<double>(sol.covered.size());
+  m.runtime_total_s = sol.total_s;
+  m.runtime_reachability_s = sol.reachability_s;
+  m.runtime_guard_sampling_s = sol.guard_sampling_s;
+  m.runtime_trajectory_planning_s = sol.trajectory_planning_s;
+  m.runtime_tsp_s = sol.tsp_s;
+  return m;
+}
+
+const std::vector<std::pair<std::string, double RunMetrics::*>>& metricFields() {
+  static const std::vector<std::pair<std::string, double RunMetrics::*>> fields = {
+      {"partial_solutions", &RunMetrics::partial_solutions},
+      {"guards", &RunMetrics::guards},
+      {"path_length_m", &RunMetrics::path_length_m},
+      {"coverage", &RunMetrics::coverage},
+      {"covered_points", &RunMetrics::covered_points},
+      {"runtime_total_s", &RunMetrics::runtime_total_s},
+      {"runtime_reachability_s", &RunMetrics::runtime_reachability_s},
+      {"runtime_guard_sampling_s", &RunMetrics::runtime_guard_sampling_s},
+      {"runtime_trajectory_planning_s", &RunMetrics::runtime_trajectory_planning_s},
+      {"runtime_tsp_s", &RunMetrics::runtime_tsp_s}};
+  return fields;
+}
+
+MeanStd meanStd(const std::vector<double>& v) {
+  MeanStd r;
+  if (v.empty()) return r;
+  for (double x : v) r.mean += x;
+  r.mean /= static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double ss = 0;
+    for (double x : v) ss += (x - r.mean) * (x - r.mean);
+    r.std = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  }
+  return r;
+}
+
+std::string runsCsv(const std::vector<RunMetrics>& runs) {
+  std::string out = "run,seed";
+  for (const auto& [name, field] : metricFields()) out += "," + name;
+  out += "\n";
+  char buf[64];
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    out += std::to_string(i) + "," + std::to_string(runs[i].seed);
+    for (const auto& [name, field] : metricFields()) {
+      std::snprintf(buf, sizeof(buf), ",%.6g", runs[i].*field);
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+nlohmann::json summaryToJson(const Scenario& scenario, const std::vector<RunMetrics>& runs,
+                             const std::string& first_solution) {
+  nlohmann::json doc;
+  doc["format"] = "placecover-evaluation";
+  doc["version"] = 1;
+  doc["scenario"] = {{"name", scenario.name},
+                     {"file", scenario.file.string()},
+                     {"robot", scenario.robot->name()},
+                     {"robot_file", scenario.robot_file.string()}};
+  doc["runs"] = runs.size();
+  nlohmann::json seeds = nlohmann::json::array();
+  for (const auto& r : runs) seeds.push_back(r.seed);
+  doc["seeds"] = seeds;
+  nlohmann::json metrics;
+  for (const auto& [name, field] : metricFields()) {
+    std::vector<double> v;
+    for (const auto& r : runs) v.push_back(r.*field);
+    const MeanStd ms = meanStd(v);
+    metrics[name] = {{"mean", ms.mean}, {"std", ms.std}};
+  }
+  doc["metrics"] = metrics;
+  std::size_t kmax = 0;
+  for (const auto& r : runs) kmax = std::max(kmax, r.coverage_after.size());
+  nlohmann::json ks = nlohmann::json::array();
+  nlohmann::json means = nlohmann::json::array();
+  nlohmann::json stds = nlohmann::json::array();
+  for (std::size_t k = 0; k < kmax; ++k) {
+    std::vector<double> v;
+    for (const auto& r : runs) {
+      if (r.coverage_after.empty()) {
+        v.push_back(0.0);
+      } else {
+        v.push_back(r.coverage_after[std::min(k, r.coverage_after.size() - 1)]);
+      }
+    }
+    const MeanStd ms = meanStd(v);
+    ks.push_back(k + 1);
+    means.push_back(ms.mean);
+    stds.push_back(ms.std);
+  }
+  doc["fig7"] = {{"k", ks}, {"mean", means}, {"std", stds}};
+  nlohmann::json points = nlohmann::json::array();
+  for (const auto& r : runs) {
+    for (std::size_t k = 0; k < r.coverage_after.size(); ++k) {
+      points.push_back({r.elapsed_after[k], r.coverage_after[k]});
+    }
+  }
+  doc["fig8"] = {{"points", points}};
+  doc["solution"] = first_solution;
+  return doc;
+}
+
+}  // namespace placecover::io
