@@ -5,3 +5,4 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
 "${BUILD_DIR:-build}/placecover" robot check robots/manlift/robot.yaml
+"${BUILD_DIR:-build}/placecover" plan scenarios/manlift_facade/scenario.yaml --out out/manlift_facade

@@ -3,3 +3,8 @@ target_link_libraries(bench_motion PRIVATE placecover::motion placecover::collis
                                            placecover::robot benchmark::benchmark_main
                                            placecover_warnings)
 target_compile_definitions(bench_motion PRIVATE PLACECOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# End-to-end runner (a plain executable: whole planner runs, per-phase times).
+add_executable(bench_e2e e2e_runner.cpp)
+target_link_libraries(bench_e2e PRIVATE placecover::io_plan placecover_warnings)
+target_compile_definitions(bench_e2e PRIVATE PLACECOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,53 @@
+// End-to-end benchmark runner: plans the bundled paper scenarios a few times and prints the
+// per-phase times (the reachability map comes from the cache; its build time is printed once).
+// Usage: bench_e2e [RUNS] [SCENARIO.yaml ...]   (default: 3 runs of both paper scenarios)
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "placecover/core/timer.hpp"
+#include "placecover/io/evaluation.hpp"
+
+int main(int argc, char** argv) {
+  namespace io = placecover::io;
+  const int runs = argc > 1 ? std::atoi(argv[1]) : 3;
+  std::vector<std::string> files;
+  for (int i = 2; i < argc; ++i) files.emplace_back(argv[i]);
+  if (files.empty()) {
+    files = {PLACECOVER_SOURCE_DIR "/scenarios/manlift_facade/scenario.yaml",
+             PLACECOVER_SOURCE_DIR "/scenarios/humanoid_conveyor/scenario.yaml"};
+  }
+  try {
+    for (const auto& file : files) {
+      const io::Scenario scenario = io::loadScenario(file);
+      const auto planners = io::paperPlanners(scenario);
+      std::vector<io::RunMetrics> metrics;
+      double setup = 0.0;
+      for (int r = 0; r < runs; ++r) {
+        placecover::Stopwatch sw;
+        const auto prepared = io::prepareScenario(scenario, scenario.seed + r);
+        setup += sw.seconds();
+        if (r == 0) {
+          std::printf("%s: map %s in %.2f s\n", scenario.name.c_str(),
+                      prepared.map_from_cache ? "loaded" : "built", prepared.map_seconds);
+        }
+        metrics.push_back(io::runMetrics(io::runPlanner(prepared, planners), scenario.seed + r));
+      }
+      const auto summary = io::summaryToJson(scenario, metrics, "");
+      std::printf("%s, %d runs (mean +- std): setup %.2f s/run\n", scenario.name.c_str(), runs,
+                  setup / runs);
+      for (const char* key :
+           {"runtime_total_s", "runtime_reachability_s", "runtime_guard_sampling_s",
+            "runtime_trajectory_planning_s", "runtime_tsp_s", "partial_solutions", "guards",
+            "path_length_m", "coverage"}) {
+        std::printf("  %-30s %10.4f +- %.4f\n", key, summary["metrics"][key]["mean"].get<double>(),
+                    summary["metrics"][key]["std"].get<double>());
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_e2e: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,2 @@
+file(GLOB PLACECOVER_GEOMETRY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+placecover_add_test(test_geometry SOURCES ${PLACECOVER_GEOMETRY_TESTS} DEPS placecover::geometry)
