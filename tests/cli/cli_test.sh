@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Command-line contract: exit codes, one-line errors naming the file, no output on failure.
+# Usage: cli_test.sh PLACECOVER_BINARY SOURCE_DIR
+set -u
+bin=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+export PLACECOVER_CACHE_DIR="$tmp/cache"
+passed=0
+failed=0
+
+# expect CODE PATTERN -- command...: exit code and a one-line stderr matching PATTERN.
+expect() {
+  local code=$1 pattern=$2
+  shift 3
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local rc=$?
+  local lines
+  lines=$(grep -c . "$tmp/err")
+  if [ "$rc" -eq "$code" ] && { [ -z "$pattern" ] || grep -q -- "$pattern" "$tmp/err"; } &&
+    [ "$lines" -le 1 ]; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "FAIL: $* -> rc $rc (want $code), stderr: $(cat "$tmp/err")"
+  fi
+}
+
+expect 2 "cannot open file" -- "$bin" robot check "$tmp/missing.yaml"
+printf '\n' >"$tmp/empty.yaml"
+expect 2 "$tmp/empty.yaml: file is empty" -- "$bin" robot check "$tmp/empty.yaml"
+expect 2 "run with --help" -- "$bin" frobnicate
+expect 0 "" -- "$bin" robot check "$src/robots/humanoid/robot.yaml"
+
+# Bad scenarios: exit 2, one line naming the file, no output folder left behind.
+cat >"$tmp/unknown.yaml" <<YAML
+robot: $src/robots/humanoid/robot.yaml
+targets: [{rectangle: {size: [1, 1]}}]
+placements: {poses: [[0, -0.75, 0]]}
+colour: red
+YAML
+expect 2 "$tmp/unknown.yaml: unknown key 'colour'" -- "$bin" plan "$tmp/unknown.yaml" --out "$tmp/o1"
+sed 's/targets: .*/targets: []/; /colour/d' "$tmp/unknown.yaml" >"$tmp/notarget.yaml"
+expect 2 "needs at least one target surface" -- "$bin" plan "$tmp/notarget.yaml" --out "$tmp/o2"
+cat >"$tmp/noplace.yaml" <<YAML
+robot: $src/robots/humanoid/robot.yaml
+environment: [{name: wall, box: {size: [4, 0.1, 4]}}]
+targets: [{rectangle: {size: [1, 1]}, xyz: [0, 0, 2.1]}]
+placements: {poses: [[0, 0, 0]]}
+YAML
+expect 2 "none of the 1 placements is valid" -- "$bin" plan "$tmp/noplace.yaml" --out "$tmp/o3"
+expect 2 "cannot open file" -- "$bin" plan "$tmp/nope.yaml" --out "$tmp/o4"
+for d in o1 o2 o3 o4; do
+  if [ -e "$tmp/$d" ]; then
+    failed=$((failed + 1))
+    echo "FAIL: output $d left behind after an error"
+  else
+    passed=$((passed + 1))
+  fi
+done
+
+# A good plan writes solution.json and nothing else (no temp files).
+"$bin" plan "$src/scenarios/small_humanoid/scenario.yaml" --out "$tmp/good" >/dev/null 2>&1
+if [ -f "$tmp/good/solution.json" ] && [ "$(ls "$tmp/good" | wc -l)" -eq 1 ]; then
+  passed=$((passed + 1))
+else
+  failed=$((failed + 1))
+  echo "FAIL: plan on small_humanoid did not write exactly solution.json"
+fi
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
