@@ -91,6 +91,18 @@ bool IkSolver::attempt(RobotData& data, const IkTarget& target, Eigen::VectorXd&
     }
     H_.noalias() = A_.topRows(m).transpose() * A_.topRows(m);
     g_.noalias() = A_.topRows(m).transpose() * e.head(m);
+    // Freeze joints pinned at a limit that the descent direction pushes further out: they would
+    // only be clamped back and stall the step of the others.
+    for (Eigen::Index i = 0; i < q.size(); ++i) {
+      const bool at_lower = q[i] <= lo[i] + 1e-12 && g_[i] < 0.0;
+      const bool at_upper = q[i] >= hi[i] - 1e-12 && g_[i] > 0.0;
+      if (at_lower || at_upper) {
+        H_.row(i).setZero();
+        H_.col(i).setZero();
+        H_(i, i) = 1.0;
+        g_[i] = 0.0;
+      }
+    }
     bool improved = false;
     while (!improved && lambda < 1e6) {
       H_.diagonal().array() += lambda;
