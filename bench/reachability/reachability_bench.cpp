@@ -81,9 +81,15 @@ void BM_BuildSamples(benchmark::State& state, const std::string& name) {
   state.counters["self_colliding_%"] = 100.0 * report.self_colliding / report.samples;
 }
 BENCHMARK_CAPTURE(BM_BuildSamples, humanoid, std::string("humanoid"))
-    ->Arg(500000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+    ->Arg(500000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 BENCHMARK_CAPTURE(BM_BuildSamples, manlift, std::string("manlift"))
-    ->Arg(500000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+    ->Arg(500000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 
 // One long build: when does the filled-voxel count reach 99 % of its final value; map sizes.
 void BM_BuildTo99(benchmark::State& state, const std::string& name) {
@@ -105,9 +111,15 @@ void BM_BuildTo99(benchmark::State& state, const std::string& name) {
   state.counters["samples_per_s"] = report.samplesPerSecond();
 }
 BENCHMARK_CAPTURE(BM_BuildTo99, humanoid, std::string("humanoid"))
-    ->Arg(4000000)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+    ->Arg(4000000)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_BuildTo99, manlift, std::string("manlift"))
-    ->Arg(8000000)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+    ->Arg(8000000)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 void BM_PointQuery(benchmark::State& state, const std::string& name) {
   const rm::ReachabilityMap* map = queryMap(name);
@@ -138,6 +150,23 @@ void BM_DirectionQuery(benchmark::State& state, const std::string& name) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK_CAPTURE(BM_DirectionQuery, humanoid, std::string("humanoid"));
+
+// The query of Algorithm 2 with a normal tolerance: best bin within 0.5 rad of the direction.
+void BM_ConeQuery(benchmark::State& state, const std::string& name) {
+  const rm::ReachabilityMap* map = queryMap(name);
+  if (map == nullptr) return state.SkipWithError("robot config missing");
+  const auto p = queryPoints(*map, 4096);
+  pc::Rng rng(5);
+  std::vector<Eigen::Vector3d> d(4096);
+  for (auto& x : d) x = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(map->quality(p[i], d[i], 0.5));
+    i = (i + 1) & 4095U;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_ConeQuery, humanoid, std::string("humanoid"));
 
 void BM_BatchWorldQuery(benchmark::State& state) {
   const rm::ReachabilityMap* map = queryMap("humanoid");

@@ -49,7 +49,8 @@ std::vector<std::uint64_t> checkpointChunks(std::uint64_t num_chunks, int even) 
   std::set<std::uint64_t> ends{num_chunks};
   for (std::uint64_t c = 1; c < num_chunks; c *= 2U) ends.insert(c);
   const auto n = static_cast<std::uint64_t>(std::max(1, even));
-  for (std::uint64_t i = 1; i <= n; ++i) ends.insert(std::max<std::uint64_t>(1, i * num_chunks / n));
+  for (std::uint64_t i = 1; i <= n; ++i)
+    ends.insert(std::max<std::uint64_t>(1, i * num_chunks / n));
   return {ends.begin(), ends.end()};
 }
 
@@ -165,8 +166,8 @@ ReachabilityMap assemble(const detail::VoxelAccumulator& acc, const BuildSetting
   }
   if (grid.numVoxels() > kMaxVoxels) {
     throw InvalidArgument("buildMap: the workspace needs " + std::to_string(grid.numVoxels()) +
-                          " voxels at resolution " + std::to_string(s.resolution) +
-                          " m (limit " + std::to_string(kMaxVoxels) + "); use a coarser one");
+                          " voxels at resolution " + std::to_string(s.resolution) + " m (limit " +
+                          std::to_string(kMaxVoxels) + "); use a coarser one");
   }
   meta.max_manipulability = m_max;
   std::vector<std::pair<std::size_t, std::size_t>> order(n);  // (voxel, entry)
@@ -180,14 +181,14 @@ ReachabilityMap assemble(const detail::VoxelAccumulator& acc, const BuildSetting
   }
   std::sort(order.begin(), order.end());
   std::vector<std::uint8_t> pos(grid.numVoxels(), 0);
-  const std::size_t d = static_cast<std::size_t>(dirs.size());
+  const auto d = static_cast<std::size_t>(dirs.size());
   std::vector<std::uint8_t> dcodes(n * d, 0);
   for (std::size_t j = 0; j < n; ++j) {
     const float* b = acc.block(order[j].second);
     pos[order[j].first] = quantize(b[0], m_max);
     for (std::size_t k = 0; k < d; ++k) dcodes[j * d + k] = quantize(b[1 + k], m_max);
   }
-  return ReachabilityMap(std::move(meta), grid, dirs, std::move(pos), std::move(dcodes));
+  return {std::move(meta), grid, dirs, std::move(pos), std::move(dcodes)};
 }
 
 }  // namespace

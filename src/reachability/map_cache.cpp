@@ -22,10 +22,10 @@ std::string sanitize(const std::string& name) {
 std::filesystem::path cacheFile(const collision::CollisionModel& collision,
                                 const BuildSettings& settings, const CacheSettings& cache) {
   const std::filesystem::path dir = cache.dir.empty() ? collision::defaultCacheDir() : cache.dir;
-  return dir / ("reachmap_" + sanitize(collision.robot().name()) + "_" +
-                hashToString(mapHash(collision, settings)).substr(2) + "_" +
-                std::to_string(settings.samples) + "_" +
-                hashToString(settings.seed).substr(2) + ".pcrm");
+  return dir /
+         ("reachmap_" + sanitize(collision.robot().name()) + "_" +
+          hashToString(mapHash(collision, settings)).substr(2) + "_" +
+          std::to_string(settings.samples) + "_" + hashToString(settings.seed).substr(2) + ".pcrm");
 }
 
 CachedMap loadOrBuildMap(const collision::CollisionModel& collision, const BuildSettings& settings,
@@ -47,6 +47,7 @@ CachedMap loadOrBuildMap(const collision::CollisionModel& collision, const Build
     }
   }
   out.map = std::make_shared<ReachabilityMap>(buildMap(collision, settings, progress, &out.report));
+  if (!cache.read && !cache.write) out.file.clear();
   if (cache.write) {
     try {
       saveMap(out.file, *out.map);

@@ -165,19 +165,26 @@ Header readHeader(Reader& r) {
   return h;
 }
 
-// Grid and payload sizes that agree with each other (checked after the checksum).
-void checkGrid(const Reader& r, const Header& h) {
+// Grid and payload sizes that agree with each other, and the stored direction set (checked
+// after the checksum).
+void checkGrid(const Reader& r, const Header& h, const DirectionSet& expected) {
   if (!(h.grid.resolution > 0.0) || !std::isfinite(h.grid.resolution) ||
       (h.grid.dims.array() < 0).any()) {
     r.fail("corrupt header: bad grid (resolution " + std::to_string(h.grid.resolution) + ")");
   }
+  constexpr int kKeyRange = 1 << 21;  // the builder's voxel keys are within +-2^20
+  if ((h.grid.min_key.array().abs() > kKeyRange).any() || (h.grid.dims.array() > kKeyRange).any()) {
+    r.fail("corrupt header: grid keys out of range");
+  }
+  const double dense = static_cast<double>(h.grid.dims.x()) * h.grid.dims.y() * h.grid.dims.z();
+  if (dense > static_cast<double>(kMaxVoxels)) {
+    r.fail("corrupt header: a grid of " + std::to_string(dense) + " voxels");
+  }
   const std::uint64_t voxels = h.grid.numVoxels();
-  if (voxels > kMaxVoxels || h.filled > voxels ||
-      h.raw != voxels + h.filled * static_cast<std::uint64_t>(h.num_dirs)) {
+  if (h.filled > voxels || h.raw != voxels + h.filled * static_cast<std::uint64_t>(h.num_dirs)) {
     r.fail("corrupt header: payload size " + std::to_string(h.raw) + " does not match a grid of " +
            std::to_string(voxels) + " voxels with " + std::to_string(h.filled) + " filled");
   }
-  const DirectionSet expected(static_cast<int>(h.num_dirs));
   for (std::uint32_t i = 0; i < h.num_dirs; ++i) {
     if ((expected[static_cast<int>(i)] - h.dirs[i]).norm() > 1e-9) {
       r.fail("direction set differs from the Fibonacci set of " + std::to_string(h.num_dirs));
@@ -197,8 +204,8 @@ std::string serializeMap(const ReachabilityMap& map) {
   std::string raw(map.positionCodes().begin(), map.positionCodes().end());
   raw.append(map.directionCodes().begin(), map.directionCodes().end());
   std::string packed(ZSTD_compressBound(raw.size()), '\0');
-  const std::size_t n = ZSTD_compress(packed.data(), packed.size(), raw.data(), raw.size(),
-                                      kZstdLevel);
+  const std::size_t n =
+      ZSTD_compress(packed.data(), packed.size(), raw.data(), raw.size(), kZstdLevel);
   if (ZSTD_isError(n) != 0U) {
     throw Error(std::string("serializeMap: zstd failed: ") + ZSTD_getErrorName(n));
   }
@@ -244,10 +251,10 @@ ReachabilityMap parseMap(std::string_view bytes, const std::string& source,
            "' does not match the expected " + hashToString(*expected_hash) +
            " (built for another robot model or settings; rebuild it)");
   }
-  checkGrid(r, h);
+  DirectionSet directions(static_cast<int>(h.num_dirs));
+  checkGrid(r, h, directions);
   std::string raw(h.raw, '\0');
-  const std::size_t n =
-      ZSTD_decompress(raw.data(), raw.size(), bytes.data() + r.pos(), h.packed);
+  const std::size_t n = ZSTD_decompress(raw.data(), raw.size(), bytes.data() + r.pos(), h.packed);
   if (ZSTD_isError(n) != 0U || n != h.raw) {
     r.fail(std::string("corrupt payload: ") +
            (ZSTD_isError(n) != 0U ? ZSTD_getErrorName(n) : "wrong decompressed size"));
@@ -256,8 +263,8 @@ ReachabilityMap parseMap(std::string_view bytes, const std::string& source,
   std::vector<std::uint8_t> pos(raw.begin(), raw.begin() + static_cast<std::ptrdiff_t>(voxels));
   std::vector<std::uint8_t> dirs(raw.begin() + static_cast<std::ptrdiff_t>(voxels), raw.end());
   try {
-    ReachabilityMap map(std::move(h.meta), h.grid, DirectionSet(static_cast<int>(h.num_dirs)),
-                        std::move(pos), std::move(dirs));
+    ReachabilityMap map(std::move(h.meta), h.grid, std::move(directions), std::move(pos),
+                        std::move(dirs));
     if (map.numFilled() != h.filled) r.fail("corrupt payload: filled voxel count disagrees");
     return map;
   } catch (const InvalidArgument& e) {

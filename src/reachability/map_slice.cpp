@@ -49,8 +49,8 @@ MapSlice sliceMap(const ReachabilityMap& map, SliceAxis axis, double at) {
   if (!(key >= 0.0 && key < g.dims[a])) {
     char buf[200];
     std::snprintf(buf, sizeof(buf),
-                  "sliceMap: %s = %.3f m is outside the map, which spans [%.3f, %.3f] m", toString(axis),
-                  at, g.minCorner()[a], g.maxCorner()[a]);
+                  "sliceMap: %s = %.3f m is outside the map, which spans [%.3f, %.3f] m",
+                  toString(axis), at, g.minCorner()[a], g.maxCorner()[a]);
     throw InvalidArgument(buf);
   }
   MapSlice s;
@@ -71,7 +71,8 @@ MapSlice sliceMap(const ReachabilityMap& map, SliceAxis axis, double at) {
   const std::size_t base = static_cast<std::size_t>(key) * stride[static_cast<std::size_t>(a)];
   for (int j = 0; j < s.height; ++j) {
     for (int i = 0; i < s.width; ++i) {
-      const std::size_t vox = base + static_cast<std::size_t>(i) * stride[static_cast<std::size_t>(u)] +
+      const std::size_t vox = base +
+                              static_cast<std::size_t>(i) * stride[static_cast<std::size_t>(u)] +
                               static_cast<std::size_t>(j) * stride[static_cast<std::size_t>(v)];
       const float q = ReachabilityMap::kCodeScale * map.positionCodes()[vox];
       s.quality[static_cast<std::size_t>(j) * static_cast<std::size_t>(s.width) +

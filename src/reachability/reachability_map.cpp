@@ -20,12 +20,13 @@ ReachabilityMap::ReachabilityMap(MapMetadata metadata, GridSpec grid, DirectionS
                                  std::vector<std::uint8_t> position_codes,
                                  std::vector<std::uint8_t> direction_codes)
     : meta_(std::move(metadata)),
-      grid_(grid),
+      grid_(std::move(grid)),
       dirs_(std::move(directions)),
       position_(std::move(position_codes)),
       dir_codes_(std::move(direction_codes)),
       dir_count_(static_cast<std::size_t>(dirs_.size())) {
-  if (!(grid_.resolution > 0.0) || !std::isfinite(grid_.resolution) || (grid_.dims.array() < 0).any()) {
+  if (!(grid_.resolution > 0.0) || !std::isfinite(grid_.resolution) ||
+      (grid_.dims.array() < 0).any()) {
     throw InvalidArgument("ReachabilityMap: expected a resolution > 0 and dims >= 0, got " +
                           std::to_string(grid_.resolution));
   }
@@ -56,18 +57,12 @@ float ReachabilityMap::quality(const Eigen::Vector3d& p_B, const Eigen::Vector3d
                                double max_angle) const {
   const std::int64_t v = voxelIndex(p_B);
   if (v < 0 || position_[static_cast<std::size_t>(v)] == 0) return 0.0F;
-  const std::size_t block = rank(static_cast<std::size_t>(v)) * dir_count_;
-  const double norm = direction_B.norm();
-  std::uint8_t best = dir_codes_[block + static_cast<std::size_t>(dirs_.nearest(direction_B))];
-  if (norm > 0.0) {
-    const double min_dot = std::cos(max_angle) * norm;
-    for (std::size_t i = 0; i < dir_count_; ++i) {
-      if (dirs_[static_cast<int>(i)].dot(direction_B) >= min_dot) {
-        best = std::max(best, dir_codes_[block + i]);
-      }
-    }
-  }
-  return kCodeScale * best;
+  const std::uint8_t* codes = &dir_codes_[rank(static_cast<std::size_t>(v)) * dir_count_];
+  // When any bin lies in the cone the nearest one does too, so the nearest bin only matters
+  // when the cone holds no reached bin.
+  const std::uint8_t best =
+      dirs_.maxWithin(direction_B, std::cos(max_angle) * direction_B.norm(), codes);
+  return kCodeScale * (best > 0 ? best : codes[dirs_.nearest(direction_B)]);
 }
 
 void ReachabilityMap::quality(std::span<const Eigen::Vector3d> p_B, std::span<float> out) const {
@@ -106,14 +101,16 @@ void ReachabilityMap::qualityWorld(const Eigen::Isometry3d& X_WB,
 Eigen::Vector3d ReachabilityMap::voxelCenter(std::size_t v) const {
   const auto nx = static_cast<std::size_t>(grid_.dims.x());
   const auto ny = static_cast<std::size_t>(grid_.dims.y());
-  const Eigen::Vector3d idx(static_cast<double>(v % nx), static_cast<double>((v / nx) % ny),
-                            static_cast<double>(v / (nx * ny)));
+  const std::size_t ix = v % nx, iy = (v / nx) % ny, iz = v / (nx * ny);
+  const Eigen::Vector3d idx(static_cast<double>(ix), static_cast<double>(iy),
+                            static_cast<double>(iz));
   return grid_.minCorner() + (idx.array() + 0.5).matrix() * grid_.resolution;
 }
 
 std::vector<std::uint64_t> ReachabilityMap::histogram(int bins) const {
-  if (bins <= 0) throw InvalidArgument("ReachabilityMap::histogram: expected bins > 0, got " +
-                                       std::to_string(bins));
+  if (bins <= 0)
+    throw InvalidArgument("ReachabilityMap::histogram: expected bins > 0, got " +
+                          std::to_string(bins));
   std::vector<std::uint64_t> h(static_cast<std::size_t>(bins), 0);
   for (std::uint8_t c : position_) {
     if (c == 0) continue;

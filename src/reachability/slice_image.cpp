@@ -37,9 +37,33 @@ double tickStep(double span) {
 }
 
 std::string fmt(const char* f, double x) {
+  if (std::abs(x) < 1e-9) x = 0.0;  // no "-0.0" labels
   char buf[64];
   std::snprintf(buf, sizeof(buf), f, x);
   return buf;
+}
+
+std::string xmlEscape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
 }
 
 int cellPixels(const MapSlice& s, int requested) {
@@ -84,11 +108,10 @@ void svgColorBar(std::string& o, int x, int top, int h) {
   o += "<rect x='" + std::to_string(x) + "' y='" + std::to_string(top) + "' width='16' height='" +
        std::to_string(h) + "' fill='url(#jet)' stroke='black'/>\n";
   for (int i = 0; i <= 4; ++i) {
-    o += "<text x='" + std::to_string(x + 22) + "' y='" +
-         fmt("%.1f", top + h - h * i / 4.0 + 4.0) + "'>" + fmt("%.2f", i / 4.0) + "</text>";
+    o += "<text x='" + std::to_string(x + 22) + "' y='" + fmt("%.1f", top + h - h * i / 4.0 + 4.0) +
+         "'>" + fmt("%.2f", i / 4.0) + "</text>";
   }
-  o += "<text x='" + std::to_string(x) + "' y='" + std::to_string(top - 8) +
-       "'>quality</text>\n";
+  o += "<text x='" + std::to_string(x) + "' y='" + std::to_string(top - 8) + "'>quality</text>\n";
 }
 
 std::string writePng(int width, int height, const std::vector<std::uint8_t>& rgb) {
@@ -118,12 +141,13 @@ std::string sliceToSvg(const MapSlice& s) {
   const int left = 70, top = 40, right = 90, bottom = 50;
   const int w = s.width * px, h = s.height * px;
   const int W = left + w + right, H = top + h + bottom;
-  std::string o = "<?xml version='1.0' encoding='UTF-8'?>\n<svg xmlns='http://www.w3.org/2000/svg' width='" +
-                  std::to_string(W) + "' height='" + std::to_string(H) + "' viewBox='0 0 " +
-                  std::to_string(W) + " " + std::to_string(H) +
-                  "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
-                  "fill='white'/>\n";
-  o += "<text x='" + std::to_string(left) + "' y='20' font-size='14'>" + s.robot_name +
+  std::string o =
+      "<?xml version='1.0' encoding='UTF-8'?>\n<svg xmlns='http://www.w3.org/2000/svg' width='" +
+      std::to_string(W) + "' height='" + std::to_string(H) + "' viewBox='0 0 " + std::to_string(W) +
+      " " + std::to_string(H) +
+      "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
+      "fill='white'/>\n";
+  o += "<text x='" + std::to_string(left) + "' y='20' font-size='14'>" + xmlEscape(s.robot_name) +
        ": reachability cut " + toString(s.axis) + " in [" + fmt("%.3f", s.layer_min) + ", " +
        fmt("%.3f", s.layer_max) + ") m, " + std::to_string(s.filled) + " reached voxels</text>\n";
   o += "<g shape-rendering='crispEdges'>\n";
@@ -143,8 +167,7 @@ std::string sliceToSvg(const MapSlice& s) {
     }
   }
   o += "</g>\n<rect x='" + std::to_string(left) + "' y='" + std::to_string(top) + "' width='" +
-       std::to_string(w) + "' height='" + std::to_string(h) +
-       "' fill='none' stroke='#888'/>\n";
+       std::to_string(w) + "' height='" + std::to_string(h) + "' fill='none' stroke='#888'/>\n";
   svgTicks(o, s, px, left, top);
   svgColorBar(o, left + w + 20, top, std::max(h, 40));
   o += "</svg>\n";

@@ -1,4 +1,6 @@
 // The map file: determinism across thread counts, round trip, every corruption kind, the hash.
+#include "placecover/reachability/map_file.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -7,7 +9,6 @@
 #include "../support/temp_dir.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/core/rng.hpp"
-#include "placecover/reachability/map_file.hpp"
 #include "reach_test_util.hpp"
 
 namespace placecover::reachability {

@@ -1,6 +1,7 @@
 // Queries (single, batched, world frame), direction sets, slices and pictures, the cache.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -56,9 +57,9 @@ TEST(DirectionSet, TableLookupEqualsExhaustiveSearch) {
     // Cube-map face and cell boundaries, axes, bin centres.
     for (int i = 0; i < 2000; ++i) {
       const double a = rng.uniform(-1.0, 1.0), b = std::round(rng.uniform(-16, 16)) / 16.0;
-      for (const Eigen::Vector3d& d : {Eigen::Vector3d(1, a, b), Eigen::Vector3d(-a, -1, b),
-                                       Eigen::Vector3d(b, a, 1), Eigen::Vector3d(1, 1, a),
-                                       Eigen::Vector3d(a, -1, -1)}) {
+      for (const Eigen::Vector3d& d :
+           {Eigen::Vector3d(1, a, b), Eigen::Vector3d(-a, -1, b), Eigen::Vector3d(b, a, 1),
+            Eigen::Vector3d(1, 1, a), Eigen::Vector3d(a, -1, -1)}) {
         ASSERT_EQ(dirs.nearest(d), dirs.nearestExhaustive(d)) << n << " dirs, d " << d.transpose();
       }
     }
@@ -94,6 +95,36 @@ TEST(MapQuery, BatchedEqualsSingle) {
   EXPECT_GT(reached, 500);
   std::vector<float> wrong(3);
   EXPECT_THROW(map.quality(p, wrong), InvalidArgument);
+}
+
+TEST(MapQuery, ConeQueryIsTheBestBinWithinTheAngle) {
+  const auto cm = testing::collisionOf(testing::spatialArm());
+  const ReachabilityMap map = buildMap(*cm, testing::quickSettings(20000));
+  const DirectionSet& dirs = map.directions();
+  Rng rng(4);
+  const Eigen::Vector3d lo = map.grid().minCorner(), hi = map.grid().maxCorner();
+  int checked = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()),
+                            rng.uniform(lo.z(), hi.z()));
+    const Eigen::Vector3d d(rng.normal(), rng.normal(), rng.normal());
+    const double angle = rng.uniform(0.0, 1.0);
+    const std::int64_t v = map.voxelIndex(p);
+    if (v < 0 || map.positionCodes()[static_cast<std::size_t>(v)] == 0) {
+      ASSERT_EQ(map.quality(p, d, angle), 0.0F);
+      continue;
+    }
+    // Reference: the nearest bin, and every bin within the angle.
+    float expected = map.quality(p, d);
+    for (int b = 0; b < dirs.size(); ++b) {
+      if (std::acos(std::clamp(dirs[b].dot(d.normalized()), -1.0, 1.0)) <= angle - 1e-9) {
+        expected = std::max(expected, map.quality(p, dirs[b]));
+      }
+    }
+    ASSERT_EQ(map.quality(p, d, angle), expected);
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
 }
 
 TEST(MapQuery, WorldFrameHelpersTransformByTheBasePose) {

@@ -18,8 +18,8 @@ inline std::shared_ptr<const collision::CollisionModel> collisionOf(robot::Robot
   cs.acm_samples = 0;
   cs.use_cache = false;
   return std::make_shared<const collision::CollisionModel>(
-      std::make_shared<const robot::RobotModel>(std::move(d)), std::vector<collision::EnvironmentMesh>{},
-      cs);
+      std::make_shared<const robot::RobotModel>(std::move(d)),
+      std::vector<collision::EnvironmentMesh>{}, cs);
 }
 
 /// The 2R arm with l1 = 0.6 m, l2 = 0.4 m: its workspace is the annulus 0.2 <= r <= 1.0.

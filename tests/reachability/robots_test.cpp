@@ -25,8 +25,7 @@ std::pair<Eigen::Vector3d, double> reachBound(const robot::RobotModel& model) {
   robot::toolJacobian(model, data, model.transport());
   const auto& chain = model.toolChain();
   std::size_t first = 0;
-  while (first < chain.size() &&
-         model.joints()[static_cast<std::size_t>(chain[first])].dof < 0) {
+  while (first < chain.size() && model.joints()[static_cast<std::size_t>(chain[first])].dof < 0) {
     ++first;
   }
   double bound = model.tool().X_LT.translation().norm();

@@ -54,7 +54,8 @@ class DirectionSet {
     const double scale = 0.5 * kCells / m;
     const int i = std::min(kCells - 1, static_cast<int>((u + m) * scale));
     const int j = std::min(kCells - 1, static_cast<int>((v + m) * scale));
-    const std::size_t cell = static_cast<std::size_t>((face * kCells + j) * kCells + i);
+    const std::size_t cell =
+        (static_cast<std::size_t>(face * kCells + j) * kCells) + static_cast<std::size_t>(i);
     int best = 0;
     double best_dot = -2.0;
     for (std::uint32_t k = cell_begin_[cell]; k < cell_begin_[cell + 1]; ++k) {
@@ -66,6 +67,20 @@ class DirectionSet {
       }
     }
     return best;
+  }
+
+  /// Largest codes[i] over the directions i with dot(direction i, @p d) >= @p min_dot (0 when
+  /// none); @p codes has size() entries. Branch-free over all directions.
+  std::uint8_t maxWithin(const Eigen::Vector3d& d, double min_dot,
+                         const std::uint8_t* codes) const {
+    const std::size_t n = xs_.size();
+    double dots[kMaxDirections];  // two passes: both vectorise
+    for (std::size_t i = 0; i < n; ++i) dots[i] = xs_[i] * d.x() + ys_[i] * d.y() + zs_[i] * d.z();
+    int best = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      best = std::max(best, codes[i] & -static_cast<int>(dots[i] >= min_dot));
+    }
+    return static_cast<std::uint8_t>(best);
   }
 
   /// nearest() by testing every direction (the reference the table is checked against).
@@ -80,9 +95,9 @@ class DirectionSet {
   void buildTable();
 
   std::vector<Eigen::Vector3d> dirs_;
-  std::vector<double> xs_, ys_, zs_;          // structure of arrays for nearest()
-  std::vector<std::uint32_t> cell_begin_;     // 6 * kCells^2 + 1 offsets into cell_bins_
-  std::vector<std::uint8_t> cell_bins_;       // candidate bins per cell, ascending
+  std::vector<double> xs_, ys_, zs_;       // structure of arrays for nearest()
+  std::vector<std::uint32_t> cell_begin_;  // 6 * kCells^2 + 1 offsets into cell_bins_
+  std::vector<std::uint8_t> cell_bins_;    // candidate bins per cell, ascending
 };
 
 }  // namespace placecover::reachability

@@ -20,8 +20,8 @@ inline constexpr std::uint64_t kSamplesPerChunk = 1024;
 
 /// Settings of a map build (plain data; units m).
 struct BuildSettings {
-  double resolution = 0.05;       ///< voxel edge (m), e.g. 0.05 humanoid, 0.5 manlift
-  int num_directions = 48;        ///< tool-axis bins on a Fibonacci sphere
+  double resolution = 0.05;         ///< voxel edge (m), e.g. 0.05 humanoid, 0.5 manlift
+  int num_directions = 48;          ///< tool-axis bins on a Fibonacci sphere
   std::uint64_t samples = 1000000;  ///< configurations drawn
   std::uint64_t seed = 0;
   /// Quality measure (defaults: translational Yoshikawa with the joint-limit penalty).
@@ -32,7 +32,7 @@ struct BuildSettings {
   int checkpoints = 32;
 };
 
-/// Statistics of a build. growth mirrors the map's MetaData::growth, seconds per checkpoint.
+/// Statistics of a build. growth mirrors the map's MapMetadata::growth; seconds per checkpoint.
 struct BuildReport {
   std::vector<GrowthPoint> growth;
   std::vector<double> checkpoint_seconds;  ///< wall time (s) at each growth checkpoint

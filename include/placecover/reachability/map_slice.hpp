@@ -21,15 +21,15 @@ enum class SliceAxis { kX, kY, kZ };
 /// a y cut and (x, y) for a z cut.
 struct MapSlice {
   SliceAxis axis = SliceAxis::kZ;
-  double at = 0.0;               ///< requested coordinate along the axis (m, base frame)
-  double layer_min = 0.0;        ///< the voxel layer holding it spans [layer_min, layer_max)
+  double at = 0.0;         ///< requested coordinate along the axis (m, base frame)
+  double layer_min = 0.0;  ///< the voxel layer holding it spans [layer_min, layer_max)
   double layer_max = 0.0;
-  int width = 0;                 ///< cells along u
-  int height = 0;                ///< cells along v
-  double u0 = 0.0, v0 = 0.0;     ///< lower corner of the cut (m)
-  double cell = 0.0;             ///< cell edge (m) = map resolution
-  std::vector<float> quality;    ///< width * height values, u fastest, v ascending; 0 unreached
-  std::size_t filled = 0;        ///< reached cells
+  int width = 0;               ///< cells along u
+  int height = 0;              ///< cells along v
+  double u0 = 0.0, v0 = 0.0;   ///< lower corner of the cut (m)
+  double cell = 0.0;           ///< cell edge (m) = map resolution
+  std::vector<float> quality;  ///< width * height values, u fastest, v ascending; 0 unreached
+  std::size_t filled = 0;      ///< reached cells
   std::string robot_name;
 };
 

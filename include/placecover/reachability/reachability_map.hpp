@@ -24,7 +24,7 @@ namespace placecover::reachability {
 /// the base frame (the lattice is anchored at the base origin); the grid holds the voxels
 /// min_key + [0, dims).
 struct GridSpec {
-  double resolution = 0.05;                          ///< voxel edge (m)
+  double resolution = 0.05;                           ///< voxel edge (m)
   Eigen::Vector3i min_key = Eigen::Vector3i::Zero();  ///< lattice index of the first voxel
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();     ///< voxels per axis
 
@@ -79,8 +79,7 @@ class ReachabilityMap {
     const double fx = std::floor(p_B.x() * inv_res_) - key0_[0];
     const double fy = std::floor(p_B.y() * inv_res_) - key0_[1];
     const double fz = std::floor(p_B.z() * inv_res_) - key0_[2];
-    if (!(fx >= 0.0 && fx < dimd_[0] && fy >= 0.0 && fy < dimd_[1] && fz >= 0.0 &&
-          fz < dimd_[2])) {
+    if (!(fx >= 0.0 && fx < dimd_[0] && fy >= 0.0 && fy < dimd_[1] && fz >= 0.0 && fz < dimd_[2])) {
       return -1;
     }
     return (static_cast<std::int64_t>(fz) * grid_.dims.y() + static_cast<std::int64_t>(fy)) *
