@@ -42,5 +42,5 @@ algorithm:
   edge_time_limit: 1.0
 reachability:
   resolution: 0.5
-  samples: 400000
+  samples: 3000000        # ~99 % of the filled voxels (docs/benchmarks.md)
   directions: 48
