@@ -81,8 +81,9 @@ void RobotModel::resolveTree(RobotDescription& d) {
   for (std::size_t i = 0; i < n; ++i) {
     if (parent_joint[i] < 0) roots.push_back(static_cast<int>(i));
   }
-  if (roots.size() != 1)
+  if (roots.size() != 1) {
     fail("robot must have exactly one root link, found " + std::to_string(roots.size()));
+  }
   std::vector<std::vector<int>> children(n);
   for (std::size_t j = 0; j < d.joints.size(); ++j) {
     children[static_cast<std::size_t>(d.joints[j].parent_link)].push_back(static_cast<int>(j));
@@ -104,8 +105,9 @@ void RobotModel::resolveTree(RobotDescription& d) {
     jt.parent_link = new_index[static_cast<std::size_t>(jt.parent_link)];
     jt.child_link = new_index[static_cast<std::size_t>(jt.child_link)];
     if (jt.type != JointType::kFixed) {
-      if (!jt.axis.allFinite() || jt.axis.norm() < 1e-12)
+      if (!jt.axis.allFinite() || jt.axis.norm() < 1e-12) {
         fail("joint '" + jt.name + "' has no axis");
+      }
       jt.axis.normalize();
     }
     if (jt.type == JointType::kContinuous) {
@@ -227,8 +229,9 @@ void RobotModel::resolveDofs(const RobotDescription& d) {
   dof_terms_.resize(static_cast<std::size_t>(nd));
   for (int k = 0; k < nd; ++k) {
     for (int i = 0; i < np; ++i) {
-      if (coupling_A_(k, i) != 0.0)
+      if (coupling_A_(k, i) != 0.0) {
         dof_terms_[static_cast<std::size_t>(k)].emplace_back(i, coupling_A_(k, i));
+      }
     }
   }
 
