@@ -1,5 +1,4 @@
 // `placecover evaluate SCENARIO.yaml --runs N [--seed S] [--threads N] [--out DIR]`.
-#include <tbb/global_control.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -10,6 +9,7 @@
 #include "placecover/core/atomic_file.hpp"
 #include "placecover/io/evaluation.hpp"
 #include "placecover/io/solution_json.hpp"
+#include "thread_limit.hpp"
 
 namespace placecover::app {
 
@@ -53,11 +53,7 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)");
   cmd->add_option("--out", opts->out, "output folder (default: out/<scenario name>-eval)");
   cmd->callback([opts, &exit_code] {
-    std::unique_ptr<tbb::global_control> limit;
-    if (opts->threads > 0) {
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    static_cast<std::size_t>(opts->threads));
-    }
+    const auto limit = limitThreads(opts->threads);
     const io::Scenario scenario = io::loadScenario(opts->scenario);
     const std::filesystem::path out =
         opts->out.empty() ? "out/" + scenario.name + "-eval" : opts->out;

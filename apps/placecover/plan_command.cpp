@@ -1,5 +1,4 @@
 // `placecover plan SCENARIO.yaml [--seed N] [--threads N] [--out DIR]`.
-#include <tbb/global_control.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +9,7 @@
 #include "commands.hpp"
 #include "placecover/io/scenario_run.hpp"
 #include "placecover/io/solution_json.hpp"
+#include "thread_limit.hpp"
 
 namespace placecover::app {
 
@@ -62,11 +62,7 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)");
   cmd->add_option("--out", opts->out, "output folder (default: out/<scenario name>)");
   cmd->callback([opts, &exit_code] {
-    std::unique_ptr<tbb::global_control> limit;
-    if (opts->threads > 0) {
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                    static_cast<std::size_t>(opts->threads));
-    }
+    const auto limit = limitThreads(opts->threads);
     const bool tty = ::isatty(2) != 0;
     io::Scenario scenario = io::loadScenario(opts->scenario);
     const std::string out = opts->out.empty() ? "out/" + scenario.name : opts->out;
