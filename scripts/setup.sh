@@ -10,6 +10,7 @@ PACKAGES=(
   libnanoflann-dev libzstd-dev libtinyxml2-dev libpng-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-tools
+  chromium
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -22,3 +23,18 @@ if [ ${#missing[@]} -gt 0 ]; then
 else
   echo "setup: all ${#PACKAGES[@]} packages present" >&2
 fi
+
+# The HTML report's front end (viewer/): Node.js and npm come with the machine (installed from
+# Debian's packages only when missing); npm ci installs the locked packages; esbuild bundles them
+# into viewer/dist/bundle.js, which `placecover report` inlines. Each step is skipped when its
+# output is up to date.
+cd "$(dirname "$0")/.."
+node_missing=()
+command -v node >/dev/null 2>&1 || node_missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || node_missing+=(npm)
+if [ ${#node_missing[@]} -gt 0 ]; then
+  echo "setup: installing ${node_missing[*]}" >&2
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${node_missing[@]}"
+fi
+scripts/build_viewer.sh

@@ -2,3 +2,6 @@ file(GLOB PLACECOVER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_executable(placecover ${PLACECOVER_APP_SOURCES})
 target_link_libraries(placecover PRIVATE placecover::placecover CLI11::CLI11 placecover_warnings)
 set_target_properties(placecover PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The report command inlines the viewer bundle built by scripts/setup.sh (read at run time).
+target_compile_definitions(placecover PRIVATE
+                           PLACECOVER_VIEWER_BUNDLE="${PROJECT_SOURCE_DIR}/viewer/dist/bundle.js")

@@ -23,4 +23,7 @@ void addEvaluateCommand(CLI::App& app, int& exit_code);
 /// Adds `plan SCENARIO.yaml`.
 void addPlanCommand(CLI::App& app, int& exit_code);
 
+/// Adds `report DIR/solution.json|DIR/summary.json [--out FILE]`.
+void addReportCommand(CLI::App& app, int& exit_code);
+
 }  // namespace placecover::app

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   addRobotCommands(app, exit_code);
   addReachmapCommands(app, exit_code);
   addPlanCommand(app, exit_code);
+  addReportCommand(app, exit_code);
   addEvaluateCommand(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,56 @@
+// `placecover report DIR/solution.json|DIR/summary.json [--out FILE] [--scenario FILE]`.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include "commands.hpp"
+#include "placecover/io/report.hpp"
+
+#ifndef PLACECOVER_VIEWER_BUNDLE
+#define PLACECOVER_VIEWER_BUNDLE "viewer/dist/bundle.js"
+#endif
+
+namespace placecover::app {
+
+namespace {
+struct ReportCliOptions {
+  std::string input;
+  std::string out;
+  std::string scenario;
+};
+
+/// The viewer bundle: $PLACECOVER_VIEWER_BUNDLE, else the path fixed at build time.
+std::filesystem::path viewerBundle() {
+  const char* env = std::getenv("PLACECOVER_VIEWER_BUNDLE");
+  return env != nullptr && *env != '\0' ? std::filesystem::path(env)
+                                        : std::filesystem::path(PLACECOVER_VIEWER_BUNDLE);
+}
+}  // namespace
+
+void addReportCommand(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<ReportCliOptions>();
+  auto* cmd = app.add_subcommand(
+      "report", "write a self-contained HTML report (3D view, playback, metrics, charts)");
+  cmd->add_option("INPUT", opts->input, "solution.json of `plan` or summary.json of `evaluate`")
+      ->required();
+  cmd->add_option("--out", opts->out, "output HTML file (default: report.html beside INPUT)");
+  cmd->add_option("--scenario", opts->scenario,
+                  "scenario file (default: the one the solution names)");
+  cmd->callback([opts, &exit_code] {
+    const std::filesystem::path input = opts->input;
+    const std::filesystem::path out =
+        opts->out.empty() ? input.parent_path() / "report.html" : std::filesystem::path(opts->out);
+    io::ReportOptions options;
+    options.scenario = opts->scenario;
+    io::writeReport(input, out, viewerBundle(), options);
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(out, ec);
+    std::printf("wrote %s (%.1f MB)\n", out.string().c_str(),
+                ec ? 0.0 : static_cast<double>(bytes) / 1e6);
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace placecover::app

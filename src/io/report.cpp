@@ -1,0 +1,360 @@
+#include "placecover/io/report.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "placecover/core/atomic_file.hpp"
+#include "placecover/core/error.hpp"
+#include "report_internal.hpp"
+
+namespace placecover::io {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using report_detail::JsonReader;
+using report_detail::rounded;
+
+namespace {
+
+Eigen::Isometry3d readPose(const JsonReader& j) {
+  const auto q = j["quaternion_wxyz"].numbers();
+  if (q.size() != 4) j["quaternion_wxyz"].fail("expected 4 numbers");
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  X.translation() = Eigen::Vector3d(j["x"].number(), j["y"].number(), j["z"].number());
+  return X;
+}
+
+json poseJson(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.linear());
+  return {
+      {"position",
+       {rounded(X.translation().x()), rounded(X.translation().y()), rounded(X.translation().z())}},
+      {"quaternion_xyzw",
+       {rounded(q.x(), 1e-9), rounded(q.y(), 1e-9), rounded(q.z(), 1e-9), rounded(q.w(), 1e-9)}}};
+}
+
+Scenario loadScenarioOf(const JsonReader& doc, const fs::path& file, const ReportOptions& opt) {
+  fs::path path = opt.scenario;
+  if (path.empty()) {
+    const fs::path named = doc["scenario"]["file"].string();
+    std::error_code ec;
+    path = named;
+    if (named.is_relative() && !fs::exists(named, ec) &&
+        fs::exists(file.parent_path() / named, ec)) {
+      path = file.parent_path() / named;
+    }
+    if (!fs::exists(path, ec)) {
+      doc["scenario"]["file"].fail("scenario file '" + named.string() +
+                                   "' not found (pass --scenario FILE)");
+    }
+  }
+  try {
+    return loadScenario(path);
+  } catch (const ParseError& e) {
+    throw ParseError(file.string(), std::string("cannot load its scenario: ") + e.what());
+  }
+}
+
+json metricsJson(const JsonReader& m) {
+  json out = json::object();
+  for (const char* key : {"partial_solutions", "guards", "path_length_m", "coverage",
+                          "target_points", "covered_points"}) {
+    out[key] = m[key].number();
+  }
+  json rt = json::object();
+  const JsonReader r = m["runtime_s"];
+  for (const char* key :
+       {"total", "reachability", "guard_sampling", "trajectory_planning", "tsp"}) {
+    rt[key] = r[key].number();
+  }
+  for (const char* key : {"map_load_or_build", "setup"}) {
+    if (r.has(key)) rt[key] = r[key].number();
+  }
+  out["runtime_s"] = rt;
+  for (const char* key : {"candidate_poses", "candidate_poses_total", "poses_considered"}) {
+    if (m.has(key)) out[key] = m[key].number();
+  }
+  return out;
+}
+
+json targetsJson(const JsonReader& pts, std::vector<int>& cover) {
+  json p = json::array(), n = json::array();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto pi = pts.at(i)["p"].numbers(), ni = pts.at(i)["n"].numbers();
+    if (pi.size() != 3 || ni.size() != 3) pts.at(i).fail("expected p and n of 3 numbers");
+    for (int k = 0; k < 3; ++k) {
+      p.push_back(rounded(pi[static_cast<std::size_t>(k)]));
+      n.push_back(rounded(ni[static_cast<std::size_t>(k)], 1e-4));
+    }
+  }
+  cover.assign(pts.size(), -1);
+  return {{"count", pts.size()}, {"positions", p}, {"normals", n}};
+}
+
+json candidatesJson(const JsonReader& c) {
+  const JsonReader cols = c["columns"];
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < cols.size(); ++i) names.push_back(cols.at(i).string());
+  const auto col = [&](const std::string& name) {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == name) return i;
+    }
+    cols.fail("has no column '" + name + "'");
+  };
+  const std::size_t ix = col("x"), iy = col("y"), iyaw = col("yaw"), ir = col("initial_reachable");
+  json x = json::array(), y = json::array(), yaw = json::array(), reach = json::array();
+  const JsonReader rows = c["rows"];
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto r = rows.at(i).numbers();
+    if (r.size() != names.size()) rows.at(i).fail("expected one value per column");
+    x.push_back(rounded(r[ix], 1e-4));
+    y.push_back(rounded(r[iy], 1e-4));
+    yaw.push_back(rounded(r[iyaw], 1e-5));
+    reach.push_back(r[ir]);
+  }
+  return {{"count", rows.size()}, {"x", x}, {"y", y}, {"yaw", yaw}, {"reach", reach}};
+}
+
+json placementJson(const JsonReader& part, std::size_t k, const Scenario& sc,
+                   std::vector<int>& cover, double target_count) {
+  const auto& model = *sc.robot;
+  const Eigen::Isometry3d X_WB = readPose(part["base_pose"]);
+  json guards = json::array();
+  const JsonReader gs = part["guards"];
+  for (std::size_t g = 0; g < gs.size(); ++g) {
+    const auto p = gs.at(g)["end_effector"].numbers();
+    if (p.size() != 3) gs.at(g)["end_effector"].fail("expected 3 numbers");
+    for (double v : p) guards.push_back(rounded(v));
+  }
+  std::size_t fresh = 0;
+  const JsonReader cov = part["covered_points"];
+  for (std::size_t i = 0; i < cov.size(); ++i) {
+    const std::int64_t id = cov.at(i).integer();
+    if (id < 0 || id >= static_cast<std::int64_t>(cover.size())) cov.at(i).fail("no such target");
+    int& c = cover[static_cast<std::size_t>(id)];
+    if (c < 0) {
+      c = static_cast<int>(k);
+      ++fresh;
+    }
+  }
+  const JsonReader wps = part["trajectory"]["waypoints"];
+  std::vector<Eigen::VectorXd> q(wps.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const auto v = wps.at(i).numbers();
+    if (v.size() != static_cast<std::size_t>(model.numPlanning())) {
+      wps.at(i).fail("expected " + std::to_string(model.numPlanning()) + " joint values, got " +
+                     std::to_string(v.size()));
+    }
+    q[i] = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  }
+  const JsonReader bp = part["base_pose"], rt = part["runtime_s"];
+  const double covered_total = part["covered_total"].number();
+  json out = report_detail::motionData(model, X_WB, q, sc.task.standoff);
+  out.update(json{{"index", k},
+                  {"pose_index", part["pose_index"].integer()},
+                  {"pose",
+                   {{"x", bp["x"].number()},
+                    {"y", bp["y"].number()},
+                    {"z", bp["z"].number()},
+                    {"yaw", bp["yaw"].number()}}},
+                  {"root", poseJson(X_WB * model.X_BR())},
+                  {"reachable_points", part["reachable_points"].number()},
+                  {"guard_count", gs.size()},
+                  {"guards", guards},
+                  {"covered_points", cov.size()},
+                  {"covered_new", fresh},
+                  {"covered_total", covered_total},
+                  {"coverage_after", target_count > 0 ? covered_total / target_count : 0.0},
+                  {"path_length_m", part["path_length_m"].number()},
+                  {"elapsed_s", part["elapsed_s"].number()},
+                  {"runtime_s",
+                   {{"guard_sampling", rt["guard_sampling"].number()},
+                    {"trajectory_planning", rt["trajectory_planning"].number()},
+                    {"tsp", rt["tsp"].number()}}}});
+  return out;
+}
+
+json seriesFromSolution(const json& placements) {
+  json k = json::array(), mean = json::array(), points = json::array();
+  for (const auto& p : placements) {
+    k.push_back(p["index"].get<int>() + 1);
+    mean.push_back(p["coverage_after"]);
+    points.push_back({p["elapsed_s"], p["coverage_after"]});
+  }
+  return {{"fig7", {{"k", k}, {"mean", mean}, {"std", nullptr}, {"runs", 1}}},
+          {"fig8", {{"points", points}, {"runs", 1}}}};
+}
+
+json readJsonFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  if (!in || fs::is_directory(path, ec)) throw ParseError(path.string(), "cannot open file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  try {
+    return json::parse(s.str());
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    for (auto& c : what) c = c == '\n' ? ' ' : c;
+    throw ParseError(path.string(), "malformed JSON: " + what);
+  }
+}
+
+json evaluationData(const json& summary, const fs::path& file, const ReportOptions& opt) {
+  const JsonReader doc(summary, file.string());
+  const fs::path rel = doc["solution"].string();
+  const fs::path solution_file = rel.is_absolute() ? rel : file.parent_path() / rel;
+  json data = solutionReportData(readJsonFile(solution_file), solution_file, opt);
+  json metrics = json::object();
+  const JsonReader m = doc["metrics"];
+  for (const auto& [key, value] : m.raw().items()) {
+    if (value.is_object()) {
+      metrics[key] = {{"mean", m[key]["mean"].number()}, {"std", m[key]["std"].number()}};
+    }
+  }
+  const JsonReader f7 = doc["fig7"];
+  const auto k = f7["k"].numbers(), mean = f7["mean"].numbers(), sd = f7["std"].numbers();
+  if (mean.size() != k.size() || sd.size() != k.size()) f7.fail("k, mean, std differ in length");
+  json pts = json::array();
+  const JsonReader p8 = doc["fig8"]["points"];
+  for (std::size_t i = 0; i < p8.size(); ++i) {
+    const auto xy = p8.at(i).numbers();
+    if (xy.size() != 2) p8.at(i).fail("expected [runtime_s, coverage]");
+    pts.push_back({xy[0], xy[1]});
+  }
+  const auto runs = doc["runs"].integer();
+  data["kind"] = "evaluation";
+  data["source"] = file.string();
+  data["evaluation"] = {{"runs", runs}, {"metrics", metrics}, {"solution", rel.string()}};
+  data["charts"] = {{"fig7", {{"k", k}, {"mean", mean}, {"std", sd}, {"runs", runs}}},
+                    {"fig8", {{"points", pts}, {"runs", runs}}},
+                    {"run", data["charts"]}};
+  return data;
+}
+
+void replaceAll(std::string& s, std::string_view from, std::string_view to) {
+  for (auto pos = s.find(from); pos != std::string::npos; pos = s.find(from, pos + to.size())) {
+    s.replace(pos, from.size(), to);
+  }
+}
+
+}  // namespace
+
+json solutionReportData(const json& solution, const fs::path& file, const ReportOptions& opt) {
+  const JsonReader doc(solution, file.string());
+  if (doc["format"].string() != "placecover-solution") {
+    doc["format"].fail("expected \"placecover-solution\"");
+  }
+  const Scenario sc = loadScenarioOf(doc, file, opt);
+  const JsonReader names = doc["joint_names"];
+  std::vector<std::string> joints;
+  for (std::size_t i = 0; i < names.size(); ++i) joints.push_back(names.at(i).string());
+  if (joints != sc.robot->planningJointNames()) {
+    names.fail("do not match the planning joints of robot '" + sc.robot->name() + "'");
+  }
+  json data;
+  data["format"] = kReportFormat;
+  data["version"] = kReportVersion;
+  data["kind"] = "solution";
+  data["source"] = file.string();
+  const JsonReader s = doc["scenario"];
+  data["scenario"] = {{"name", s["name"].string()},
+                      {"file", s["file"].string()},
+                      {"robot", s["robot"].string()},
+                      {"seed", s["seed"].number()}};
+  data["task"] = {{"coverage_radius", sc.task.coverage_radius}, {"standoff", sc.task.standoff}};
+  data["metrics"] = metricsJson(doc["metrics"]);
+  data["joint_names"] = joints;
+  data["robot"] = report_detail::robotData(sc);
+  json env = json::array(), surfaces = json::array();
+  for (const auto& e : sc.environment) env.push_back(report_detail::meshData(e.name, e.mesh));
+  for (const auto& t : sc.targets) surfaces.push_back(report_detail::meshData(t.name, t.mesh));
+  data["environment"] = env;
+  data["target_surfaces"] = surfaces;
+  std::vector<int> cover;
+  data["targets"] = targetsJson(doc["target_points"], cover);
+  data["candidates"] = candidatesJson(doc["candidate_poses"]);
+  json placements = json::array();
+  const JsonReader parts = doc["partial_solutions"];
+  const auto n_targets = static_cast<double>(cover.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    placements.push_back(placementJson(parts.at(k), k, sc, cover, n_targets));
+  }
+  data["targets"]["cover"] = cover;
+  data["placements"] = placements;
+  data["charts"] = seriesFromSolution(placements);
+  data["evaluation"] = nullptr;
+  return data;
+}
+
+json loadReportData(const fs::path& input, const ReportOptions& opt) {
+  const json doc = readJsonFile(input);
+  const JsonReader r(doc, input.string());
+  const std::string format = r["format"].string();
+  if (format == "placecover-solution") return solutionReportData(doc, input, opt);
+  if (format == "placecover-evaluation") return evaluationData(doc, input, opt);
+  r["format"].fail(R"(expected "placecover-solution" or "placecover-evaluation", got ")" + format +
+                   "\"");
+}
+
+std::string renderReportHtml(const json& data, std::string_view bundle_js) {
+  std::string payload = data.dump(-1, ' ', false, json::error_handler_t::replace);
+  replaceAll(payload, "<", "\\u003c");
+  std::string script(bundle_js);
+  replaceAll(script, "</script", "<\\/script");
+  replaceAll(script, "</SCRIPT", "<\\/SCRIPT");
+  std::string title = "placecover report";
+  if (data.contains("scenario") && data["scenario"].contains("name")) {
+    std::string name = data["scenario"]["name"].get<std::string>();
+    replaceAll(name, "&", "&amp;");
+    replaceAll(name, "<", "&lt;");
+    title += ": " + name;
+  }
+  std::string html;
+  html.reserve(payload.size() + script.size() + 1024);
+  html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  html += "<title>" + title + "</title>\n</head>\n<body>\n";
+  html += "<div id=\"placecover-app\"></div>\n";
+  html += R"(<script id="placecover-data" type="application/json">)" + payload + "</script>\n";
+  html += "<script>\n" + script + "\n</script>\n</body>\n</html>\n";
+  return html;
+}
+
+std::string base64Encode(std::string_view bytes) {
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0U);
+    }
+    for (std::size_t k = 0; k < 4; ++k) {
+      out += k <= n ? kAlphabet[(v >> (18 - 6 * k)) & 0x3F] : '=';
+    }
+  }
+  return out;
+}
+
+void writeReport(const fs::path& input, const fs::path& out, const fs::path& bundle,
+                 const ReportOptions& opt) {
+  const json data = loadReportData(input, opt);
+  std::ifstream in(bundle, std::ios::binary);
+  if (!in) {
+    throw Error("viewer bundle '" + bundle.string() +
+                "' not found: run scripts/setup.sh (it installs the viewer's npm packages and "
+                "builds viewer/dist/bundle.js)");
+  }
+  std::ostringstream js;
+  js << in.rdbuf();
+  writeFileAtomic(out, renderReportHtml(data, js.str()));
+}
+
+}  // namespace placecover::io

@@ -1,0 +1,234 @@
+// Schema of the data document `placecover report` embeds (docs/report.md), on a real solution.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <set>
+
+#include "placecover/coverage/coverage_types.hpp"
+#include "placecover/io/report.hpp"
+#include "placecover/io/scenario.hpp"
+#include "placecover/robot/kinematics.hpp"
+#include "report_test_util.hpp"
+
+namespace placecover {
+namespace {
+
+using nlohmann::json;
+
+std::string base64Decode(const std::string& s) {
+  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::uint32_t buf = 0;
+  int bits = 0;
+  for (char c : s) {
+    if (c == '=') break;
+    buf = (buf << 6) | static_cast<std::uint32_t>(alphabet.find(c));
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      out.push_back(static_cast<char>((buf >> bits) & 0xFF));
+    }
+  }
+  return out;
+}
+
+Eigen::VectorXd vec(const json& a) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(a.size()));
+  for (std::size_t i = 0; i < a.size(); ++i) v[static_cast<Eigen::Index>(i)] = a[i].get<double>();
+  return v;
+}
+
+class ReportData : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scenario_ = new io::Scenario(io::loadScenario(testing::smallScenario()));
+    data_ = new json(io::solutionReportData(testing::smallSolution(), "out/solution.json"));
+  }
+  static void TearDownTestSuite() {
+    delete data_;
+    delete scenario_;
+  }
+  static const json& data() { return *data_; }
+  static const json& solution() { return testing::smallSolution(); }
+  static const robot::RobotModel& model() { return *scenario_->robot; }
+  static io::Scenario* scenario_;
+  static json* data_;
+};
+io::Scenario* ReportData::scenario_ = nullptr;
+json* ReportData::data_ = nullptr;
+
+TEST_F(ReportData, TopLevelKeysFormatAndVersion) {
+  std::set<std::string> keys;
+  for (const auto& [k, v] : data().items()) keys.insert(k);
+  EXPECT_EQ(keys, (std::set<std::string>{"format", "version", "kind", "source", "scenario", "task",
+                                         "metrics", "joint_names", "robot", "environment",
+                                         "target_surfaces", "targets", "candidates", "placements",
+                                         "charts", "evaluation"}));
+  EXPECT_EQ(data()["format"], "placecover-report");
+  EXPECT_EQ(data()["version"], 1);
+  EXPECT_EQ(data()["kind"], "solution");
+  EXPECT_TRUE(data()["evaluation"].is_null());
+  EXPECT_EQ(data()["scenario"]["name"], "small_humanoid");
+  EXPECT_EQ(data()["joint_names"], solution()["joint_names"]);
+  EXPECT_DOUBLE_EQ(data()["metrics"]["coverage"].get<double>(),
+                   solution()["metrics"]["coverage"].get<double>());
+  EXPECT_TRUE(data()["metrics"]["runtime_s"].contains("trajectory_planning"));
+  EXPECT_DOUBLE_EQ(data()["task"]["standoff"].get<double>(), scenario_->task.standoff);
+}
+
+TEST_F(ReportData, RobotCarriesTheUrdfAndTheFullJointNames) {
+  const json& r = data()["robot"];
+  EXPECT_NE(r["urdf"].get<std::string>().find("<robot name=\"humanoid\""), std::string::npos);
+  EXPECT_TRUE(r["meshes"].is_object());
+  EXPECT_TRUE(r["meshes"].empty());  // the humanoid is made of primitives
+  ASSERT_EQ(r["joint_names"].size(), static_cast<std::size_t>(model().numDofs()));
+  for (int d = 0; d < model().numDofs(); ++d) {
+    EXPECT_EQ(r["joint_names"][static_cast<std::size_t>(d)],
+              model().joints()[static_cast<std::size_t>(model().dofJoint(d))].name);
+  }
+  EXPECT_EQ(r["root_link"], model().links().front().name);
+  EXPECT_EQ(r["tool_link"], model().links()[static_cast<std::size_t>(model().tool().link)].name);
+}
+
+TEST_F(ReportData, MeshesAreLittleEndianBase64OfTheScenarioMeshes) {
+  ASSERT_EQ(data()["environment"].size(), scenario_->environment.size());
+  const json& m = data()["environment"][0];
+  const auto& mesh = scenario_->environment[0].mesh;
+  EXPECT_EQ(m["name"], "table");
+  ASSERT_EQ(m["vertex_count"], mesh.vertices.size());
+  ASSERT_EQ(m["triangle_count"], mesh.triangles.size());
+  const std::string v = base64Decode(m["vertices"]), t = base64Decode(m["indices"]);
+  ASSERT_EQ(v.size(), 12 * mesh.vertices.size());
+  ASSERT_EQ(t.size(), 12 * mesh.triangles.size());
+  float xyz[3];
+  std::memcpy(xyz, v.data() + 12, sizeof xyz);
+  EXPECT_FLOAT_EQ(xyz[2], static_cast<float>(mesh.vertices[1].z()));
+  std::uint32_t idx[3];
+  std::memcpy(idx, t.data(), sizeof idx);
+  EXPECT_EQ(idx[1], static_cast<std::uint32_t>(mesh.triangles[0][1]));
+  EXPECT_EQ(data()["target_surfaces"].size(), scenario_->targets.size());
+}
+
+TEST_F(ReportData, TargetsAreColouredByTheFirstCoveringPartialSolution) {
+  const json& t = data()["targets"];
+  const std::size_t n = solution()["target_points"].size();
+  ASSERT_EQ(t["count"], n);
+  EXPECT_EQ(t["positions"].size(), 3 * n);
+  EXPECT_EQ(t["normals"].size(), 3 * n);
+  ASSERT_EQ(t["cover"].size(), n);
+  std::vector<int> expected(n, -1);
+  const json& parts = solution()["partial_solutions"];
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    for (const auto& id : parts[k]["covered_points"]) {
+      int& c = expected[id.get<std::size_t>()];
+      if (c < 0) c = static_cast<int>(k);
+    }
+  }
+  EXPECT_EQ(t["cover"].get<std::vector<int>>(), expected);
+  const auto covered =
+      std::count_if(expected.begin(), expected.end(), [](int c) { return c >= 0; });
+  EXPECT_EQ(covered, solution()["metrics"]["covered_points"].get<long>());
+  EXPECT_NEAR(t["positions"][0].get<double>(), solution()["target_points"][0]["p"][0].get<double>(),
+              1e-5);
+}
+
+TEST_F(ReportData, CandidatesKeepEveryPoseAndItsInitialCount) {
+  const json& c = data()["candidates"];
+  const json& rows = solution()["candidate_poses"]["rows"];
+  ASSERT_EQ(c["count"], rows.size());
+  for (const char* key : {"x", "y", "yaw", "reach"}) EXPECT_EQ(c[key].size(), rows.size()) << key;
+  EXPECT_NEAR(c["yaw"][3].get<double>(), rows[3][2].get<double>(), 1e-5);
+  EXPECT_EQ(c["reach"][0].get<double>(), rows[0][3].get<double>());
+}
+
+TEST_F(ReportData, PlacementMotionIsTheFullJointTrajectoryWithTimesAndFocusPath) {
+  const json& parts = solution()["partial_solutions"];
+  const json& ps = data()["placements"];
+  ASSERT_EQ(ps.size(), parts.size());
+  ASSERT_GT(ps.size(), 0U);
+  robot::RobotData rd(model());
+  Eigen::VectorXd full(model().numDofs());
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    const json& p = ps[k];
+    const json& wps = parts[k]["trajectory"]["waypoints"];
+    ASSERT_EQ(p["waypoints"].size(), wps.size());
+    ASSERT_EQ(p["times"].size(), wps.size());
+    EXPECT_EQ(p["index"], k);
+    EXPECT_EQ(p["guard_count"], parts[k]["guards"].size());
+    EXPECT_EQ(p["guards"].size(), 3 * parts[k]["guards"].size());
+    for (std::size_t i = 0; i < wps.size(); ++i) {
+      model().expand(vec(wps[i]), full);
+      EXPECT_LT((vec(p["waypoints"][i]) - full).cwiseAbs().maxCoeff(), 1e-6);
+      if (i > 0) {
+        EXPECT_GE(p["times"][i].get<double>(), p["times"][i - 1].get<double>());
+      }
+    }
+    EXPECT_EQ(p["times"][0], 0.0);
+    EXPECT_DOUBLE_EQ(p["duration_s"].get<double>(), p["times"].back().get<double>());
+    ASSERT_EQ(p["focus_path"].size(), 3 * p["focus_times"].size());
+    EXPECT_NEAR(p["focus_times"].back().get<double>(), p["duration_s"].get<double>(), 1e-3);
+    // Every guard's tool focus is a vertex of the focus path (the trajectory passes the guards).
+    const Eigen::Isometry3d X_WB = Eigen::Translation3d(p["pose"]["x"], p["pose"]["y"], 0.0) *
+                                   Eigen::AngleAxisd(p["pose"]["yaw"], Eigen::Vector3d::UnitZ());
+    for (const auto& g : parts[k]["guards"]) {
+      robot::toolForwardKinematics(model(), rd, vec(g["joints"]));
+      const Eigen::Vector3d f = coverage::toolFocus(model(), rd, X_WB, scenario_->task.standoff);
+      EXPECT_LT((f - vec(g["end_effector"])).norm(), 1e-6);
+      double best = 1e9;
+      for (std::size_t i = 0; i < p["focus_times"].size(); ++i) {
+        best = std::min(
+            best, (vec(p["focus_path"]).segment(3 * static_cast<Eigen::Index>(i), 3) - f).norm());
+      }
+      EXPECT_LT(best, 1e-4);
+    }
+    const Eigen::Isometry3d X_WR = X_WB * model().X_BR();
+    EXPECT_LT((vec(p["root"]["position"]) - X_WR.translation()).norm(), 1e-4);
+    EXPECT_EQ(p["root"]["quaternion_xyzw"].size(), 4U);
+  }
+}
+
+TEST_F(ReportData, SegmentTimeIsTheSlowestJointAtItsVelocityLimit) {
+  const json& wps = solution()["partial_solutions"][0]["trajectory"]["waypoints"];
+  const json& times = data()["placements"][0]["times"];
+  ASSERT_GE(wps.size(), 2U);
+  const Eigen::VectorXd dq = vec(wps[1]) - vec(wps[0]);
+  double dt = 0.0;
+  for (int j = 0; j < model().numPlanning(); ++j) {
+    const double v = model()
+                         .joints()[static_cast<std::size_t>(
+                             model().planningJoints()[static_cast<std::size_t>(j)])]
+                         .max_velocity;
+    dt = std::max(dt, std::abs(dq[j]) / (v > 0 ? v : 1.0));
+  }
+  EXPECT_NEAR(times[1].get<double>() - times[0].get<double>(), dt, 2e-4);
+}
+
+TEST_F(ReportData, ChartSeriesOfASingleRun) {
+  const json& f7 = data()["charts"]["fig7"];
+  const json& parts = solution()["partial_solutions"];
+  const auto n = static_cast<double>(solution()["target_points"].size());
+  ASSERT_EQ(f7["k"].size(), parts.size());
+  EXPECT_TRUE(f7["std"].is_null());
+  EXPECT_EQ(f7["runs"], 1);
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    EXPECT_EQ(f7["k"][k], k + 1);
+    EXPECT_DOUBLE_EQ(f7["mean"][k].get<double>(), parts[k]["covered_total"].get<double>() / n);
+  }
+  const json& f8 = data()["charts"]["fig8"]["points"];
+  ASSERT_EQ(f8.size(), parts.size());
+  EXPECT_DOUBLE_EQ(f8.back()[0].get<double>(), parts.back()["elapsed_s"].get<double>());
+}
+
+TEST(ReportBase64, Rfc4648Vectors) {
+  EXPECT_EQ(io::base64Encode(""), "");
+  EXPECT_EQ(io::base64Encode("f"), "Zg==");
+  EXPECT_EQ(io::base64Encode("fo"), "Zm8=");
+  EXPECT_EQ(io::base64Encode("foo"), "Zm9v");
+  EXPECT_EQ(io::base64Encode("foob"), "Zm9vYg==");
+  EXPECT_EQ(io::base64Encode("fooba"), "Zm9vYmE=");
+  EXPECT_EQ(io::base64Encode("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(io::base64Encode(std::string("\xff\x00\x80", 3)), "/wCA");
+}
+
+}  // namespace
+}  // namespace placecover

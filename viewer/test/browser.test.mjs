@@ -1,0 +1,137 @@
+// Browser test of report.html files: Debian's chromium (headless, software WebGL) opens each
+// report from file://, and the test checks that there are no console errors or outside requests,
+// that the 3D view shows the scene (pixel statistics), that playback moves the robot, and that
+// the view reacts to the mouse and to the layer toggles.
+//   PLACECOVER_REPORTS=a/report.html,b/report.html node --test test/browser.test.mjs
+// PLACECOVER_SCREENSHOT_DIR=DIR also saves DIR/<report folder>.png (used for docs/).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
+import path from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { BACKGROUND, placementColor } from '../src/colors.js';
+import { CHROMIUM, launch } from './chromium.mjs';
+import { decodePng } from './png.mjs';
+import { pixelDiff, pixelStats } from './pixels.mjs';
+
+const reports = (process.env.PLACECOVER_REPORTS || '').split(',').filter(Boolean);
+const shotDir = process.env.PLACECOVER_SCREENSHOT_DIR;
+const to255 = (rgb) => rgb.map((c) => Math.round(255 * c));
+
+async function settle(page) {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
+async function shot(page) {
+  return decodePng(await page.locator('.view canvas').screenshot());
+}
+
+test('reports to test are named and chromium is installed', () => {
+  assert.ok(reports.length > 0, 'set PLACECOVER_REPORTS to a comma-separated list of report.html files');
+  assert.ok(existsSync(CHROMIUM), `${CHROMIUM} is missing: run scripts/setup.sh (installs Debian's chromium)`);
+});
+
+for (const file of reports) {
+  const name = path.basename(path.dirname(path.resolve(file)));
+  test(`report ${name} opens offline, shows the scene and plays back`, async () => {
+    assert.ok(existsSync(file), `${file} does not exist`);
+    const browser = await launch();
+    try {
+      const page = await browser.context.newPage();
+      const errors = [];
+      const outside = [];
+      page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+      page.on('pageerror', (e) => errors.push(e.message));
+      page.on('request', (r) => { if (!/^(file|data|blob):/.test(r.url())) outside.push(r.url()); });
+      const started = Date.now();
+      await page.goto(pathToFileURL(path.resolve(file)).href);
+      await page.waitForFunction(() => window.placecoverReport && (window.placecoverReport.ready || window.placecoverReport.error), null, { timeout: 90000 });
+      await settle(page);
+      const loadMs = Date.now() - started;
+      const info = await page.evaluate(() => {
+        const api = window.placecoverReport;
+        if (api.error) return { error: api.error };
+        const d = api.data;
+        const cam = api.viewer.camera.position;
+        const used = [...new Set(d.targets.cover.filter((c) => c >= 0))];
+        // The placement whose robot stands nearest the camera (so its motion is in view).
+        let best = 0, bestDist = Infinity;
+        d.placements.forEach((p, i) => {
+          const dist = Math.hypot(p.rootPosition[0] - cam.x, p.rootPosition[1] - cam.y, p.rootPosition[2] - cam.z);
+          if (p.duration > 0 && dist < bestDist) { best = i; bestDist = dist; }
+        });
+        return { error: null, placements: d.placements.length, targets: d.targets.count, candidates: d.candidates.count,
+          used, nearest: best, warnings: api.warnings.slice(), layers: api.layerNames() };
+      });
+      assert.equal(info.error, null, `viewer error: ${info.error}`);
+      assert.deepEqual(info.warnings, [], 'robot meshes all embedded');
+      assert.ok(info.placements > 0 && info.targets > 0 && info.candidates > 0, JSON.stringify(info));
+      for (const l of ['environment', 'targets', 'candidates', 'labels', 'guards', 'trajectories', 'robot', 'robots']) {
+        assert.ok(info.layers.includes(l), `layer ${l}`);
+      }
+
+      // The scene, not only the background; candidates hidden so yellow means guards.
+      const full = await shot(page);
+      const fullStats = pixelStats(full, { background: to255(BACKGROUND) });
+      assert.ok(fullStats.background < 0.97 * fullStats.total, `mostly background: ${JSON.stringify(fullStats)}`);
+      assert.ok(fullStats.distinct > 150, `few colours: ${JSON.stringify(fullStats)}`);
+      await page.evaluate(() => window.placecoverReport.setLayer('candidates', false));
+      await settle(page);
+      const palette = info.used.map((i) => to255(placementColor(i)));
+      const s = pixelStats(await shot(page), { background: to255(BACKGROUND), palette });
+      assert.ok(s.magenta > 50, `trajectory magenta pixels: ${JSON.stringify(s)}`);
+      assert.ok(s.yellow > 20, `guard yellow pixels: ${JSON.stringify(s)}`);
+      assert.ok(s.palette > 30, `target point colours: ${JSON.stringify(s)}`);
+      await page.evaluate(() => window.placecoverReport.setLayer('targets', false));
+      await settle(page);
+      const noTargets = pixelStats(await shot(page), { background: to255(BACKGROUND), palette });
+      assert.ok(noTargets.palette < 0.8 * s.palette, `hiding targets removes their colours: ${s.palette} -> ${noTargets.palette}`);
+      await page.evaluate(() => { window.placecoverReport.setLayer('targets', true); window.placecoverReport.setLayer('candidates', true); });
+
+      // Playback: two times of one trajectory give different pictures; the joints move.
+      const duration = await page.evaluate((i) => { window.placecoverReport.select(i); return window.placecoverReport.getDuration(); }, info.nearest);
+      assert.ok(duration > 0, 'the selected trajectory has a duration');
+      const q0 = await page.evaluate(() => { window.placecoverReport.setTime(0); return Object.values(window.placecoverReport.viewer.active.joints).map((j) => j.jointValue[0] ?? 0); });
+      await settle(page);
+      const a = await shot(page);
+      const q1 = await page.evaluate((t) => { window.placecoverReport.setTime(t); return Object.values(window.placecoverReport.viewer.active.joints).map((j) => j.jointValue[0] ?? 0); }, 0.5 * duration);
+      await settle(page);
+      const b = await shot(page);
+      assert.notDeepEqual(q0, q1, 'joint values change along the trajectory');
+      const moved = pixelDiff(a, b);
+      assert.ok(moved > 100, `playback changes the picture (${moved} pixels differ)`);
+      if (shotDir) {
+        mkdirSync(shotDir, { recursive: true });
+        writeFileSync(path.join(shotDir, `${name}.png`), await page.screenshot());
+      }
+      const playing = await page.evaluate(async () => {
+        const api = window.placecoverReport;
+        api.setTime(0);
+        api.play();
+        await new Promise((r) => setTimeout(r, 600));
+        api.pause();
+        return api.viewer.playback.time;
+      });
+      assert.ok(playing > 0, 'play advances the time');
+
+      // Interactive: a mouse drag orbits the camera; a frame renders quickly even in software.
+      const box = await page.locator('.view canvas').boundingBox();
+      const before = await shot(page);
+      await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(box.x + box.width / 2 + 120, box.y + box.height / 2 + 30, { steps: 5 });
+      await page.mouse.up();
+      await settle(page);
+      assert.ok(pixelDiff(before, await shot(page)) > 1000, 'dragging rotates the view');
+      const frameMs = await page.evaluate(() => { const t = performance.now(); window.placecoverReport.render(); return performance.now() - t; });
+      assert.ok(frameMs < 2000, `a frame takes ${frameMs} ms`);
+
+      assert.deepEqual(errors, [], 'no console errors');
+      assert.deepEqual(outside, [], 'no requests outside the file');
+      console.log(`# ${name}: ${info.placements} placements, ${info.targets} targets, ${info.candidates} candidates; ` +
+        `loaded in ${loadMs} ms, frame ${frameMs.toFixed(0)} ms, playback diff ${moved} px; pixels ${JSON.stringify(s)}`);
+    } finally {
+      await browser.close();
+    }
+  });
+}
