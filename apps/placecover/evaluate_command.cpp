@@ -65,8 +65,9 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
       const io::PreparedScenario prepared = io::prepareScenario(scenario, seed);
       const placement::Solution sol = io::runPlanner(prepared, planners);
       runs.push_back(io::runMetrics(sol, seed));
-      if (i == 0)
+      if (i == 0) {
         io::writeJson(out / "run_000" / "solution.json", io::solutionToJson(prepared, sol));
+      }
       std::fprintf(stderr,
                    "run %d/%d (seed %llu): %zu partial solutions, coverage %.1f %%, %.1f s\n",
                    i + 1, opts->runs, static_cast<unsigned long long>(seed), sol.partials.size(),

@@ -6,7 +6,9 @@
 #include "commands.hpp"
 #include "placecover/core/error.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace placecover::app;
   CLI::App app{"placecover: combined base placement and coverage planning for mobile manipulators"};
   app.require_subcommand(1);
@@ -33,4 +35,17 @@ int main(int argc, char** argv) {
     return kExitInternal;
   }
   return exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Anything that escapes run() (setting up the CLI, printing help, reporting an error, or an
+  // exception not derived from std::exception) is an internal error.
+  try {
+    return run(argc, argv);
+  } catch (...) {
+    std::fputs("placecover: internal error\n", stderr);
+    return placecover::app::kExitInternal;
+  }
 }

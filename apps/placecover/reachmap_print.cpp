@@ -34,7 +34,7 @@ void printGrowth(const ReachabilityMap& map, const std::vector<double>* seconds)
   const auto& growth = map.metadata().growth;
   if (growth.empty()) return;
   std::printf("growth (samples -> filled voxels):\n");
-  const double last = static_cast<double>(growth.back().filled_voxels);
+  const auto last = static_cast<double>(growth.back().filled_voxels);
   for (std::size_t i = 0; i < growth.size(); ++i) {
     const auto& p = growth[i];
     std::printf("  %12llu samples %10llu valid %10llu voxels %6.2f %%",

@@ -61,9 +61,25 @@ std::string parse(std::istream& in, std::uint64_t key, const robot::RobotModel& 
     if (word != "pair" || !(in >> a >> b >> reason)) return "bad line '" + word + "'";
     const auto r = parseReason(reason);
     int ia = model.linkIndex(a), ib = model.linkIndex(b);
-    if (!r || ia < 0 || ib < 0) return "bad pair '" + a + " " + b + " " + reason + "'";
+    if (!r || ia < 0 || ib < 0) {
+      std::string msg = "bad pair '";
+      msg += a;
+      msg += ' ';
+      msg += b;
+      msg += ' ';
+      msg += reason;
+      msg += '\'';
+      return msg;
+    }
     if (ia > ib) std::swap(ia, ib);
-    if (candidates.count({ia, ib}) == 0) return "pair '" + a + " " + b + "' is not a candidate";
+    if (candidates.count({ia, ib}) == 0) {
+      std::string msg = "pair '";
+      msg += a;
+      msg += ' ';
+      msg += b;
+      msg += "' is not a candidate";
+      return msg;
+    }
     out.push_back({ia, ib, *r});
   }
   return "missing end line";

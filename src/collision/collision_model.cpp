@@ -110,14 +110,13 @@ std::shared_ptr<CollisionModel::Environment> buildEnvironment(
     const CollisionModel::Robot& robot_geom, std::vector<EnvironmentMesh> environment) {
   auto env = std::make_shared<CollisionModel::Environment>();
   env->manager = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
-  for (std::size_t i = 0; i < environment.size(); ++i) {
-    const EnvironmentMesh& m = environment[i];
+  for (EnvironmentMesh& m : environment) {
     if (m.mesh.empty()) {
       throw InvalidArgument("CollisionModel: environment mesh '" + m.name + "' has no triangle");
     }
     auto obj = std::make_unique<fcl::CollisionObjectd>(makeBvh(m.mesh));
     obj->computeAABB();
-    env->names.push_back(m.name);
+    env->names.push_back(std::move(m.name));
     env->triangles += m.mesh.size();
     env->manager->registerObject(obj.get());
     env->objects.push_back(std::move(obj));

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "placecover/constraints/stability.hpp"
 #include "placecover/core/error.hpp"
@@ -35,7 +36,7 @@ ValidatorData::ValidatorData(const StateValidator& validator)
 StateValidator::StateValidator(std::shared_ptr<const robot::RobotModel> robot,
                                std::shared_ptr<const collision::CollisionModel> collision,
                                ValidatorSettings settings)
-    : robot_(std::move(robot)), collision_(std::move(collision)), settings_(settings) {
+    : robot_(std::move(robot)), collision_(std::move(collision)), settings_(std::move(settings)) {
   if (!robot_) throw InvalidArgument("StateValidator: robot model is null");
   if (!collision_ && (settings_.check_self || settings_.check_environment)) {
     throw InvalidArgument(

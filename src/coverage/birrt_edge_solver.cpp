@@ -23,8 +23,9 @@ EdgePath BiRrtEdgeSolver::connect(const PlacementContext& ctx, const Eigen::Vect
     s.time_limit = settings_.time_limit;
     s.max_samples = settings_.max_samples;
     s.revalidation_step = settings_.revalidation_step;
-    if (settings_.simplification_steps > 0)
+    if (settings_.simplification_steps > 0) {
       s.shortcut.max_attempts = settings_.simplification_steps;
+    }
     planner = std::make_unique<motion::EdgePlanner>(ctx.validator, s);
   }
   const motion::EdgeResult r = planner->plan(from, to, ctx.X_WB, seed);

@@ -91,8 +91,9 @@ std::vector<Guard> RandomGuardSampler::select(const PlacementContext& ctx,
     });
     std::optional<Candidate> best;
     for (auto& c : candidates) {
-      if (c && c->new_points > 0 && (!best || c->new_points > best->new_points))
+      if (c && c->new_points > 0 && (!best || c->new_points > best->new_points)) {
         best = std::move(c);
+      }
     }
     if (!best) {
       ++failures;

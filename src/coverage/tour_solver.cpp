@@ -33,7 +33,7 @@ std::vector<int> MstTourSolver::solve(const Eigen::MatrixXd& cost, int start) co
     order.push_back(v);
     auto& ch = children[static_cast<std::size_t>(v)];
     std::sort(ch.begin(), ch.end());
-    for (auto it = ch.rbegin(); it != ch.rend(); ++it) stack.push_back(*it);
+    stack.insert(stack.end(), ch.rbegin(), ch.rend());
   }
   return order;
 }

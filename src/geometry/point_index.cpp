@@ -8,9 +8,12 @@ namespace placecover::geometry {
 namespace {
 struct Cloud {
   std::vector<Eigen::Vector3d> pts;
+  // NOLINTNEXTLINE(readability-identifier-naming): name required by nanoflann
   std::size_t kdtree_get_point_count() const { return pts.size(); }
+  // NOLINTNEXTLINE(readability-identifier-naming): name required by nanoflann
   double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
   template <class BBox>
+  // NOLINTNEXTLINE(readability-identifier-naming): name required by nanoflann
   bool kdtree_get_bbox(BBox& /*bb*/) const {
     return false;
   }

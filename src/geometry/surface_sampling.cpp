@@ -39,7 +39,7 @@ SurfaceSamples sampleSurface(const TriangleMesh& mesh, std::size_t count, Rng& r
       u = 1.0 - u;
       v = 1.0 - v;
     }
-    out.points.push_back(a + u * (b - a) + v * (c - a));
+    out.points.emplace_back(a + u * (b - a) + v * (c - a));
     out.normals.push_back((b - a).cross(c - a).normalized());
     out.triangles.push_back(static_cast<int>(ti));
   }

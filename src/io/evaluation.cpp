@@ -88,6 +88,7 @@ nlohmann::json summaryToJson(const Scenario& scenario, const std::vector<RunMetr
   nlohmann::json metrics;
   for (const auto& [name, field] : metricFields()) {
     std::vector<double> v;
+    v.reserve(runs.size());
     for (const auto& r : runs) v.push_back(r.*field);
     const MeanStd ms = meanStd(v);
     metrics[name] = {{"mean", ms.mean}, {"std", ms.std}};

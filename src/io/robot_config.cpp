@@ -24,8 +24,9 @@ std::shared_ptr<const robot::RobotModel> loadRobotConfig(const std::filesystem::
   const auto dir = root.dir();
   robot::UrdfOptions options;
   if (root.has("package_roots")) {
-    for (const auto& p : root["package_roots"].asStringList())
+    for (const auto& p : root["package_roots"].asStringList()) {
       options.package_roots.push_back(dir / p);
+    }
   }
   const auto urdf_path = dir / root["urdf"].asString();
   robot::RobotDescription d = robot::loadUrdf(urdf_path, options);
@@ -61,8 +62,9 @@ std::shared_ptr<const robot::RobotModel> loadRobotConfig(const std::filesystem::
   if (root.has("support_polygon")) {
     const YamlNode poly = root["support_polygon"];
     if (!poly.isSequence()) poly.fail("expected a list of [x, y] points");
-    for (std::size_t i = 0; i < poly.size(); ++i)
+    for (std::size_t i = 0; i < poly.size(); ++i) {
       d.support_polygon.push_back(poly.at(i).asVector2());
+    }
   }
   d.stability_margin = root.getDouble("stability_margin", 0.0);
   if (root.has("payload")) {

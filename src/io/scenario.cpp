@@ -77,8 +77,9 @@ void readEnvironment(const YamlNode& root, Scenario& s) {
 
 void readTargets(const YamlNode& root, Scenario& s) {
   const YamlNode targets = root["targets"];
-  if (!targets.isSequence() || targets.size() == 0)
+  if (!targets.isSequence() || targets.size() == 0) {
     targets.fail("needs at least one target surface");
+  }
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const YamlNode t = targets.at(i);
     t.allowOnly({"name", "box", "mesh", "rectangle", "part", "scale", "xyz", "rpy"});

@@ -67,8 +67,9 @@ std::vector<std::string> YamlNode::keys() const {
 double YamlNode::asDouble() const {
   if (!node_.IsScalar()) fail("expected a number");
   double v = 0;
-  if (!YAML::convert<double>::decode(node_, v))
+  if (!YAML::convert<double>::decode(node_, v)) {
     fail("expected a number, got '" + node_.Scalar() + "'");
+  }
   if (!std::isfinite(v)) fail("expected a finite number, got '" + node_.Scalar() + "'");
   return v;
 }
@@ -76,8 +77,9 @@ double YamlNode::asDouble() const {
 int YamlNode::asInt() const {
   if (!node_.IsScalar()) fail("expected an integer");
   int v = 0;
-  if (!YAML::convert<int>::decode(node_, v))
+  if (!YAML::convert<int>::decode(node_, v)) {
     fail("expected an integer, got '" + node_.Scalar() + "'");
+  }
   return v;
 }
 

@@ -101,8 +101,9 @@ EdgePlanner::Impl::Impl(std::shared_ptr<const constraints::StateValidator> v,
     : validator(std::move(v)), settings(s), ctx(*validator) {
   const robot::RobotModel& robot = validator->robot();
   const int n = robot.numPlanning();
-  if (n <= 0)
+  if (n <= 0) {
     throw InvalidArgument("EdgePlanner: robot '" + robot.name() + "' has no planning joints");
+  }
   space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(n));
   ob::RealVectorBounds bounds(static_cast<unsigned int>(n));
   for (int i = 0; i < n; ++i) {

@@ -49,8 +49,9 @@ std::vector<std::uint64_t> checkpointChunks(std::uint64_t num_chunks, int even) 
   std::set<std::uint64_t> ends{num_chunks};
   for (std::uint64_t c = 1; c < num_chunks; c *= 2U) ends.insert(c);
   const auto n = static_cast<std::uint64_t>(std::max(1, even));
-  for (std::uint64_t i = 1; i <= n; ++i)
+  for (std::uint64_t i = 1; i <= n; ++i) {
     ends.insert(std::max<std::uint64_t>(1, i * num_chunks / n));
+  }
   return {ends.begin(), ends.end()};
 }
 

@@ -108,9 +108,10 @@ Eigen::Vector3d ReachabilityMap::voxelCenter(std::size_t v) const {
 }
 
 std::vector<std::uint64_t> ReachabilityMap::histogram(int bins) const {
-  if (bins <= 0)
+  if (bins <= 0) {
     throw InvalidArgument("ReachabilityMap::histogram: expected bins > 0, got " +
                           std::to_string(bins));
+  }
   std::vector<std::uint64_t> h(static_cast<std::size_t>(bins), 0);
   for (std::uint8_t c : position_) {
     if (c == 0) continue;

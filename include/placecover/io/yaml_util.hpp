@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace placecover::io {
@@ -16,8 +17,10 @@ namespace placecover::io {
 /// A YAML node with the file and key path it came from, for error messages.
 class YamlNode {
  public:
-  YamlNode(YAML::Node node, std::string file, std::string path)
-      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+  // YAML::Node has no move constructor (copying it only shares the underlying node), so it is
+  // taken by const reference; the strings are taken by value and moved.
+  YamlNode(const YAML::Node& node, std::string file, std::string path)
+      : node_(node), file_(std::move(file)), path_(std::move(path)) {}
 
   /// Loads a YAML file whose root must be a mapping. @throws ParseError.
   static YamlNode loadFile(const std::filesystem::path& file);
