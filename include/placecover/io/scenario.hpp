@@ -22,18 +22,18 @@ struct TargetSurface {
 
 /// Algorithm parameters (the paper's names; units in the comments).
 struct AlgorithmSettings {
-  int target_points = 1200;      ///< |T|
-  double lambda = 0.05;          ///< reachability-map quality threshold in [0, 1)
+  int target_points = 1200;  ///< |T|
+  double lambda = 0.05;      ///< reachability-map quality threshold in [0, 1)
   /// Algorithm 2 queries the map by position only, as in the paper (false), or with the tool
   /// facing the surface (true; needs a densely sampled map).
   bool orientation_aware = false;
-  int n_guards = 10;             ///< guard candidates per sampled point
-  int f_max = 10;                ///< consecutive guard failures before stopping
-  double edge_time_limit = 1.0;  ///< s, per BiRRT edge
-  int simplification_steps = 0;  ///< OMPL shortcutting effort (0: OMPL's default)
-  int max_placements = 0;        ///< 0: no limit
+  int n_guards = 10;                       ///< guard candidates per sampled point
+  int f_max = 10;                          ///< consecutive guard failures before stopping
+  double edge_time_limit = 1.0;            ///< s, per BiRRT edge
+  int simplification_steps = 0;            ///< OMPL shortcutting effort (0: OMPL's default)
+  int max_placements = 0;                  ///< 0: no limit
   std::uint64_t edge_max_samples = 20000;  ///< BiRRT sample budget per edge (0: time only)
-  double edge_check_step = 0.01;  ///< rad or m: dense re-validation step of edge paths
+  double edge_check_step = 0.01;           ///< rad or m: dense re-validation step of edge paths
 };
 
 /// How to obtain the reachability map.
