@@ -34,6 +34,16 @@ std::string figureCsv(const nlohmann::json& summary) {
   return out;
 }
 
+std::string fig8Csv(const nlohmann::json& summary) {
+  std::string out = "runtime_s,coverage\n";
+  char buf[64];
+  for (const auto& p : summary["fig8"]["points"]) {
+    std::snprintf(buf, sizeof(buf), "%.6f,%.6f\n", p[0].get<double>(), p[1].get<double>());
+    out += buf;
+  }
+  return out;
+}
+
 void printTable(const nlohmann::json& summary) {
   std::printf("\n%-32s %14s %14s\n", "metric", "mean", "std");
   for (const auto& field : io::metricFields()) {
@@ -76,9 +86,10 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
     const nlohmann::json summary = io::summaryToJson(scenario, runs, "run_000/solution.json");
     writeFileAtomic(out / "runs.csv", io::runsCsv(runs));
     writeFileAtomic(out / "fig7.csv", figureCsv(summary));
+    writeFileAtomic(out / "fig8.csv", fig8Csv(summary));
     io::writeJson(out / "summary.json", summary);
     printTable(summary);
-    std::printf("wrote %s/{summary.json,runs.csv,fig7.csv,run_000/solution.json}\n",
+    std::printf("wrote %s/{summary.json,runs.csv,fig7.csv,fig8.csv,run_000/solution.json}\n",
                 out.string().c_str());
     exit_code = kExitOk;
   });
