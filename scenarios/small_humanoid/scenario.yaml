@@ -21,7 +21,7 @@ algorithm:
   lambda: 0.02
   n_guards: 6
   f_max: 6
-  edge_time_limit: 0.5
+  edge_time_limit: 10.0   # generous: the per-edge sample budget ends searches deterministically
 reachability:
   resolution: 0.08
   samples: 100000
