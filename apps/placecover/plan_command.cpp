@@ -24,18 +24,14 @@ struct PlanOptions {
 void printSummary(const io::PreparedScenario& p, const placement::Solution& sol) {
   std::printf("\n%-22s %8s %8s %12s %10s\n", "partial solution", "points", "guards", "path [m]",
               "time [s]");
-  std::size_t guards = 0;
-  double length = 0.0;
   for (std::size_t k = 0; k < sol.partials.size(); ++k) {
     const auto& part = sol.partials[k];
-    guards += part.plan.guards.size();
-    length += part.plan.path_length_m;
     std::printf("#%-21zu %8zu %8zu %12.2f %10.2f\n", k + 1, part.plan.covered.size(),
                 part.plan.guards.size(), part.plan.path_length_m,
                 part.plan.guard_seconds + part.plan.trajectory_seconds + part.plan.tsp_seconds);
   }
-  std::printf("%-22s %8zu %8zu %12.2f %10.2f\n", "total", sol.covered.size(), guards, length,
-              sol.total_s);
+  std::printf("%-22s %8zu %8zu %12.2f %10.2f\n", "total", sol.covered.size(), sol.guardCount(),
+              sol.pathLength(), sol.total_s);
   std::printf(
       "\ncoverage %.1f %% (%zu of %zu target points), %zu partial solutions, %zu of %zu "
       "candidate poses valid\n",

@@ -10,9 +10,9 @@ RunMetrics runMetrics(const placement::Solution& sol, std::uint64_t seed) {
   RunMetrics m;
   m.seed = seed;
   m.partial_solutions = static_cast<double>(sol.partials.size());
+  m.guards = static_cast<double>(sol.guardCount());
+  m.path_length_m = sol.pathLength();
   for (const auto& part : sol.partials) {
-    m.guards += static_cast<double>(part.plan.guards.size());
-    m.path_length_m += part.plan.path_length_m;
     m.coverage_after.push_back(sol.target_count == 0 ? 0.0
                                                      : static_cast<double>(part.covered_total) /
                                                            static_cast<double>(sol.target_count));

@@ -35,15 +35,9 @@ nlohmann::json solutionToJson(const PreparedScenario& p, const placement::Soluti
                      {"robot", model.name()},
                      {"robot_file", p.scenario.robot_file.string()},
                      {"seed", p.seed}};
-  std::size_t guards = 0;
-  double length = 0.0;
-  for (const auto& part : sol.partials) {
-    guards += part.plan.guards.size();
-    length += part.plan.path_length_m;
-  }
   doc["metrics"] = {{"partial_solutions", sol.partials.size()},
-                    {"guards", guards},
-                    {"path_length_m", length},
+                    {"guards", sol.guardCount()},
+                    {"path_length_m", sol.pathLength()},
                     {"coverage", sol.coverage()},
                     {"target_points", sol.target_count},
                     {"covered_points", sol.covered.size()},

@@ -62,6 +62,18 @@ struct Solution {
   double trajectory_planning_s = 0.0;
   double tsp_s = 0.0;
   double total_s = 0.0;
+  /// Guards over all partial solutions.
+  std::size_t guardCount() const {
+    std::size_t n = 0;
+    for (const auto& p : partials) n += p.plan.guards.size();
+    return n;
+  }
+  /// Tool path length over all partial solutions (m).
+  double pathLength() const {
+    double l = 0.0;
+    for (const auto& p : partials) l += p.plan.path_length_m;
+    return l;
+  }
   double coverage() const {
     return target_count == 0 ? 0.0 : static_cast<double>(covered.size()) / target_count;
   }
