@@ -69,10 +69,11 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
         opts->out.empty() ? "out/" + scenario.name + "-eval" : opts->out;
     const std::uint64_t first = opts->seed.value_or(scenario.seed);
     const auto planners = io::paperPlanners(scenario);
+    const io::PreparedScenario base = io::prepareScenario(scenario, first);
     std::vector<io::RunMetrics> runs;
     for (int i = 0; i < opts->runs; ++i) {
       const std::uint64_t seed = first + static_cast<std::uint64_t>(i);
-      const io::PreparedScenario prepared = io::prepareScenario(scenario, seed);
+      const io::PreparedScenario prepared = io::reseedScenario(base, seed);
       const placement::Solution sol = io::runPlanner(prepared, planners);
       runs.push_back(io::runMetrics(sol, seed));
       if (i == 0) {

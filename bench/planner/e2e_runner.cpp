@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "placecover/core/timer.hpp"
 #include "placecover/io/evaluation.hpp"
 
 int main(int argc, char** argv) {
@@ -23,20 +22,16 @@ int main(int argc, char** argv) {
       const io::Scenario scenario = io::loadScenario(file);
       const auto planners = io::paperPlanners(scenario);
       std::vector<io::RunMetrics> metrics;
-      double setup = 0.0;
+      const auto base = io::prepareScenario(scenario, scenario.seed);
+      std::printf("%s: setup %.2f s, map %s in %.2f s\n", scenario.name.c_str(),
+                  base.prepare_seconds, base.map_from_cache ? "loaded" : "built", base.map_seconds);
       for (int r = 0; r < runs; ++r) {
-        placecover::Stopwatch sw;
-        const auto prepared = io::prepareScenario(scenario, scenario.seed + r);
-        setup += sw.seconds();
-        if (r == 0) {
-          std::printf("%s: map %s in %.2f s\n", scenario.name.c_str(),
-                      prepared.map_from_cache ? "loaded" : "built", prepared.map_seconds);
-        }
-        metrics.push_back(io::runMetrics(io::runPlanner(prepared, planners), scenario.seed + r));
+        const std::uint64_t seed = scenario.seed + static_cast<std::uint64_t>(r);
+        const auto prepared = io::reseedScenario(base, seed);
+        metrics.push_back(io::runMetrics(io::runPlanner(prepared, planners), seed));
       }
       const auto summary = io::summaryToJson(scenario, metrics, "");
-      std::printf("%s, %d runs (mean +- std): setup %.2f s/run\n", scenario.name.c_str(), runs,
-                  setup / runs);
+      std::printf("%s, %d runs (mean +- std):\n", scenario.name.c_str(), runs);
       for (const char* key :
            {"runtime_total_s", "runtime_reachability_s", "runtime_guard_sampling_s",
             "runtime_trajectory_planning_s", "runtime_tsp_s", "partial_solutions", "guards",

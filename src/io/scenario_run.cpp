@@ -76,6 +76,13 @@ PreparedScenario prepareScenario(Scenario scenario, std::uint64_t seed,
   return p;
 }
 
+PreparedScenario reseedScenario(const PreparedScenario& prepared, std::uint64_t seed) {
+  PreparedScenario p = prepared;
+  p.seed = seed;
+  p.targets = sampleTargets(p.scenario, seed);
+  return p;
+}
+
 coverage::CoveragePlanners paperPlanners(const Scenario& s) {
   coverage::CoveragePlanners planners;
   coverage::RandomGuardSettings gs;

@@ -37,6 +37,10 @@ using StatusCallback = std::function<void(const std::string&)>;
 PreparedScenario prepareScenario(Scenario scenario, std::uint64_t seed,
                                  const StatusCallback& status = {});
 
+/// The same problem for another seed: only the target points depend on the seed, so the
+/// collision model, validator, candidate poses and map are shared with @p prepared.
+PreparedScenario reseedScenario(const PreparedScenario& prepared, std::uint64_t seed);
+
 /// The paper-faithful planner pieces with the scenario's settings: Algorithm 4 guard sampler,
 /// BiRRT (OMPL RRTConnect) edges with shortening, MST-preorder tour.
 coverage::CoveragePlanners paperPlanners(const Scenario& scenario);
