@@ -12,6 +12,7 @@ find_package(nanoflann REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 
 # OMPL: its CMake variables name Boost .so files apt does not install; link libompl.so only.
 find_package(ompl QUIET)

@@ -1,3 +1,4 @@
 placecover_add_layer(placement
-  SOURCES candidates.cpp reachability_relation.cpp combined_planner.cpp
-  DEPS placecover::coverage placecover::reachability TBB::tbb)
+  SOURCES candidates.cpp reachability_relation.cpp combined_planner.cpp set_cover.cpp
+  DEPS placecover::coverage placecover::reachability TBB::tbb
+  PRIVATE_DEPS PkgConfig::CBC)
