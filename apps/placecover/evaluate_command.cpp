@@ -20,6 +20,7 @@ struct EvaluateOptions {
   std::optional<std::uint64_t> seed;
   int threads = 0;
   std::string out;
+  std::string mode;
 };
 
 std::string figureCsv(const nlohmann::json& summary) {
@@ -61,10 +62,15 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--runs", opts->runs, "number of runs")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opts->seed, "first seed (default: the scenario's)");
   cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)");
+  cmd->add_option("--mode", opts->mode,
+                  "paper | best: override algorithm.mode (and reset selector, relation and "
+                  "pruning to that mode's defaults)")
+      ->check(CLI::IsMember({"paper", "best"}));
   cmd->add_option("--out", opts->out, "output folder (default: out/<scenario name>-eval)");
   cmd->callback([opts, &exit_code] {
     const auto limit = limitThreads(opts->threads);
-    const io::Scenario scenario = io::loadScenario(opts->scenario);
+    io::Scenario scenario = io::loadScenario(opts->scenario);
+    if (!opts->mode.empty()) io::applyMode(scenario, opts->mode);
     const std::filesystem::path out =
         opts->out.empty() ? "out/" + scenario.name + "-eval" : opts->out;
     const std::uint64_t first = opts->seed.value_or(scenario.seed);

@@ -19,6 +19,7 @@ struct PlanOptions {
   std::optional<std::uint64_t> seed;
   int threads = 0;
   std::string out;
+  std::string mode;
 };
 
 void printSummary(const io::PreparedScenario& p, const placement::Solution& sol) {
@@ -56,11 +57,16 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("SCENARIO", opts->scenario, "scenario YAML")->required();
   cmd->add_option("--seed", opts->seed, "random seed (default: the scenario's)");
   cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)");
+  cmd->add_option("--mode", opts->mode,
+                  "paper | best: override algorithm.mode (and reset selector, relation and "
+                  "pruning to that mode's defaults)")
+      ->check(CLI::IsMember({"paper", "best"}));
   cmd->add_option("--out", opts->out, "output folder (default: out/<scenario name>)");
   cmd->callback([opts, &exit_code] {
     const auto limit = limitThreads(opts->threads);
     const bool tty = ::isatty(2) != 0;
     io::Scenario scenario = io::loadScenario(opts->scenario);
+    if (!opts->mode.empty()) io::applyMode(scenario, opts->mode);
     const std::string out = opts->out.empty() ? "out/" + scenario.name : opts->out;
     const std::uint64_t seed = opts->seed.value_or(scenario.seed);
     const auto status = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };

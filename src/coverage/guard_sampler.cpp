@@ -36,6 +36,26 @@ Eigen::Vector3d toolFocus(const robot::RobotModel& model, const robot::RobotData
   return X_WB * (data.X_BT.translation() + standoff * axis_B);
 }
 
+namespace {
+// The guard at @p q with the requested points (state != 0) within delta of its tool focus.
+Candidate makeCandidate(const PlacementContext& ctx, Scratch& s, const Eigen::VectorXd& q,
+                        const std::vector<std::uint8_t>& state) {
+  const auto& model = ctx.validator->robot();
+  robot::toolForwardKinematics(model, s.robot_data, q);
+  Candidate cand;
+  cand.guard.q = q;
+  cand.guard.p_W = toolFocus(model, s.robot_data, ctx.X_WB, ctx.task.standoff);
+  ctx.targets->index.radiusSearch(cand.guard.p_W, ctx.task.coverage_radius, s.hits);
+  for (int h : s.hits) {
+    const std::uint8_t st = state[static_cast<std::size_t>(h)];
+    if (st == 0) continue;
+    cand.guard.covered.push_back(h);
+    cand.new_points += st == 1 ? 1 : 0;
+  }
+  return cand;
+}
+}  // namespace
+
 std::vector<Guard> RandomGuardSampler::select(const PlacementContext& ctx,
                                               const std::vector<int>& targets) const {
   const auto& validator = *ctx.validator;
@@ -76,19 +96,13 @@ std::vector<Guard> RandomGuardSampler::select(const PlacementContext& ctx,
       };
       const robot::IkResult res = s.ik.solve(s.robot_data, target, model.transport(), rng, accept);
       if (!res.ok()) return;
-      robot::toolForwardKinematics(model, s.robot_data, res.q);
-      Candidate cand;
-      cand.guard.q = res.q;
-      cand.guard.p_W = toolFocus(model, s.robot_data, ctx.X_WB, ctx.task.standoff);
-      T.index.radiusSearch(cand.guard.p_W, delta, s.hits);
-      for (int h : s.hits) {
-        const std::uint8_t st = state[static_cast<std::size_t>(h)];
-        if (st == 0) continue;
-        cand.guard.covered.push_back(h);
-        cand.new_points += st == 1 ? 1 : 0;
-      }
-      candidates[c] = std::move(cand);
+      candidates[c] = makeCandidate(ctx, s, res.q, state);
     });
+    if (ctx.known_solution) {
+      if (const Eigen::VectorXd* q = ctx.known_solution(x)) {
+        candidates.emplace_back(makeCandidate(ctx, scratch.local(), *q, state));
+      }
+    }
     std::optional<Candidate> best;
     for (auto& c : candidates) {
       if (c && c->new_points > 0 && (!best || c->new_points > best->new_points)) {

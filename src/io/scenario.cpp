@@ -1,5 +1,6 @@
 #include "placecover/io/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -135,6 +136,47 @@ void readPlacements(const YamlNode& root, Scenario& s) {
   }
 }
 
+std::string oneOf(const YamlNode& n, const std::string& key, const std::string& fallback,
+                  const std::vector<std::string>& names) {
+  const std::string v = n.getString(key, fallback);
+  if (std::find(names.begin(), names.end(), v) == names.end()) {
+    std::string list;
+    for (const auto& name : names) list += (list.empty() ? "" : " | ") + name;
+    n[key].fail("unknown name '" + v + "' (expected " + list + ")");
+  }
+  return v;
+}
+
+// mode, selector, relation and the verified relation's settings (docs/scenario-format.md).
+void readStrategy(const YamlNode& a, AlgorithmSettings& al) {
+  al.mode = oneOf(a, "mode", al.mode, {"paper", "best"});
+  const bool paper = al.mode == "paper";
+  al.selector = oneOf(a, "selector", paper ? "greedy" : "lazy", {"greedy", "lazy", "ilp"});
+  const std::string map_relation = al.orientation_aware ? "map_oriented" : "map";
+  al.relation =
+      oneOf(a, "relation", paper ? map_relation : "verified", {"map", "map_oriented", "verified"});
+  if (a.has("orientation_aware") && al.relation != "verified" && al.relation != map_relation) {
+    a["relation"].fail("contradicts orientation_aware");
+  }
+  if (paper && (al.selector != "greedy" || al.relation == "verified")) {
+    a["mode"].fail("paper uses selector greedy with relation map or map_oriented");
+  }
+  if (al.selector != "greedy" && al.relation != "verified") {
+    a["selector"].fail(al.selector + " needs relation verified, got " + al.relation);
+  }
+  al.improve = oneOf(a, "improve", paper ? "none" : al.improve, {"none", "ilp"});
+  if (al.improve != "none" && al.relation != "verified") {
+    a["improve"].fail(al.improve + " needs relation verified, got " + al.relation);
+  }
+  al.reach_dilation = atLeast(a, "reach_dilation", al.reach_dilation, 0);
+  if (al.reach_dilation > 8) a["reach_dilation"].fail("must be <= 8");
+  al.verify_ik_attempts = atLeast(a, "verify_ik_attempts", al.verify_ik_attempts, 1);
+  if (al.verify_ik_attempts > 1000) a["verify_ik_attempts"].fail("must be <= 1000");
+  al.prune_redundant = a.getBool("prune_redundant", !paper && al.prune_redundant);
+  if (paper && al.prune_redundant) a["prune_redundant"].fail("mode paper does not prune");
+  al.ilp_time_limit = positive(a, "ilp_time_limit", al.ilp_time_limit);
+}
+
 void readSettings(const YamlNode& root, Scenario& s) {
   if (root.has("task")) {
     const YamlNode t = root["task"];
@@ -151,7 +193,8 @@ void readSettings(const YamlNode& root, Scenario& s) {
     const YamlNode a = root["algorithm"];
     a.allowOnly({"target_points", "lambda", "orientation_aware", "n_guards", "f_max",
                  "edge_time_limit", "simplification_steps", "max_placements", "edge_max_samples",
-                 "edge_check_step"});
+                 "edge_check_step", "mode", "selector", "relation", "improve", "reach_dilation",
+                 "verify_ik_attempts", "prune_redundant", "ilp_time_limit"});
     auto& al = s.algorithm;
     al.target_points = atLeast(a, "target_points", al.target_points, 1);
     al.lambda = a.getDouble("lambda", al.lambda);
@@ -164,6 +207,7 @@ void readSettings(const YamlNode& root, Scenario& s) {
     al.max_placements = atLeast(a, "max_placements", al.max_placements, 0);
     if (a.has("edge_max_samples")) al.edge_max_samples = a["edge_max_samples"].asUint64();
     al.edge_check_step = positive(a, "edge_check_step", al.edge_check_step);
+    readStrategy(a, al);
   }
   if (root.has("reachability")) {
     const YamlNode r = root["reachability"];

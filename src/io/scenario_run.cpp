@@ -103,7 +103,7 @@ placement::CombinedSettings combinedSettings(const Scenario& s, std::uint64_t se
   placement::CombinedSettings cs;
   cs.task = s.task;
   cs.relation.lambda = s.algorithm.lambda;
-  cs.relation.use_orientation = s.algorithm.orientation_aware;
+  cs.relation.use_orientation = s.algorithm.relation == "map_oriented";
   cs.seed = seed;
   cs.max_placements = s.algorithm.max_placements;
   return cs;
@@ -117,8 +117,42 @@ placement::Solution runPlanner(const PreparedScenario& p,
   problem.targets = p.targets.get();
   problem.G = p.G;
   problem.map = p.map.get();
-  return placement::planCombined(problem, combinedSettings(p.scenario, p.seed), planners,
-                                 placement::GreedyPlacementSelector(), progress);
+  const AlgorithmSettings& al = p.scenario.algorithm;
+  const placement::CombinedSettings cs = combinedSettings(p.scenario, p.seed);
+  if (al.relation != "verified") {
+    placement::Solution sol = placement::planCombined(
+        problem, cs, planners, placement::GreedyPlacementSelector(), progress);
+    sol.selection.relation = al.relation;
+    return sol;
+  }
+  return placement::planVerified(problem, cs, verifiedSettings(p.scenario), planners, progress);
+}
+
+placement::VerifiedPlanSettings verifiedSettings(const Scenario& s) {
+  const AlgorithmSettings& al = s.algorithm;
+  placement::VerifiedPlanSettings vs;
+  vs.selector = al.selector == "ilp"      ? placement::SelectorKind::kIlp
+                : al.selector == "greedy" ? placement::SelectorKind::kGreedy
+                                          : placement::SelectorKind::kLazy;
+  vs.improve = al.improve == "ilp" ? placement::ImproveKind::kIlp : placement::ImproveKind::kNone;
+  vs.verify.reach_dilation = al.reach_dilation;
+  vs.verify.ik.max_attempts = al.verify_ik_attempts;
+  vs.prune_redundant = al.prune_redundant;
+  vs.ilp_time_limit_s = al.ilp_time_limit;
+  return vs;
+}
+
+void applyMode(Scenario& s, const std::string& mode) {
+  AlgorithmSettings& al = s.algorithm;
+  if (mode != "paper" && mode != "best") {
+    throw InvalidArgument("--mode: expected paper or best, got '" + mode + "'");
+  }
+  al.mode = mode;
+  const bool paper = mode == "paper";
+  al.selector = paper ? "greedy" : "lazy";
+  al.relation = paper ? (al.orientation_aware ? "map_oriented" : "map") : "verified";
+  al.prune_redundant = !paper;
+  al.improve = paper ? "none" : "ilp";
 }
 
 }  // namespace placecover::io

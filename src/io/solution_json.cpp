@@ -25,6 +25,41 @@ nlohmann::json pose(const Eigen::Isometry3d& X) {
 }
 }  // namespace
 
+nlohmann::json configToJson(const Scenario& s) {
+  const auto& a = s.algorithm;
+  const auto& r = s.reachability;
+  return {{"seed", s.seed},
+          {"task",
+           {{"coverage_radius", s.task.coverage_radius},
+            {"normal_tolerance", s.task.normal_tolerance},
+            {"standoff", s.task.standoff}}},
+          {"algorithm",
+           {{"mode", a.mode},
+            {"selector", a.selector},
+            {"relation", a.relation},
+            {"improve", a.improve},
+            {"target_points", a.target_points},
+            {"lambda", a.lambda},
+            {"orientation_aware", a.orientation_aware},
+            {"n_guards", a.n_guards},
+            {"f_max", a.f_max},
+            {"edge_time_limit", a.edge_time_limit},
+            {"simplification_steps", a.simplification_steps},
+            {"max_placements", a.max_placements},
+            {"edge_max_samples", a.edge_max_samples},
+            {"edge_check_step", a.edge_check_step},
+            {"reach_dilation", a.reach_dilation},
+            {"verify_ik_attempts", a.verify_ik_attempts},
+            {"prune_redundant", a.prune_redundant},
+            {"ilp_time_limit", a.ilp_time_limit}}},
+          {"reachability",
+           {{"path", r.path.string()},
+            {"resolution", r.resolution},
+            {"samples", r.samples},
+            {"directions", r.directions},
+            {"seed", r.seed}}}};
+}
+
 nlohmann::json solutionToJson(const PreparedScenario& p, const placement::Solution& sol) {
   const auto& model = *p.scenario.robot;
   nlohmann::json doc;
@@ -52,6 +87,23 @@ nlohmann::json solutionToJson(const PreparedScenario& p, const placement::Soluti
                       {"tsp", sol.tsp_s},
                       {"map_load_or_build", p.map_seconds},
                       {"setup", p.prepare_seconds}}}};
+  doc["config"] = configToJson(p.scenario);
+  const auto& sel = sol.selection;
+  doc["metrics"]["selection"] = {{"relation", sel.relation},
+                                 {"selector", sel.selector},
+                                 {"bound_pairs", sel.bound_pairs},
+                                 {"pairs_checked", sel.pairs_checked},
+                                 {"pairs_coverable", sel.pairs_coverable},
+                                 {"poses_touched", sel.poses_touched},
+                                 {"improve", sel.improve},
+                                 {"greedy_placements", sel.greedy_placements},
+                                 {"pruned_placements", sel.pruned_placements}};
+  if (sel.ilp_placements >= 0) {
+    doc["metrics"]["selection"]["ilp"] = {{"placements", sel.ilp_placements},
+                                          {"lower_bound", sel.ilp_lower_bound},
+                                          {"status", sel.ilp_status}};
+  }
+  doc["metrics"]["runtime_s"]["verification"] = sel.verification_s;
   doc["joint_names"] = model.planningJointNames();
   doc["transport"] = vec(model.transport());
   nlohmann::json parts = nlohmann::json::array();

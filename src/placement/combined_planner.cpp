@@ -4,6 +4,18 @@
 
 namespace placecover::placement {
 
+coverage::PlacementContext placementContext(const CombinedProblem& problem,
+                                            const CombinedSettings& settings, int pose_index) {
+  coverage::PlacementContext ctx;
+  ctx.validator = problem.validator;
+  ctx.targets = problem.targets;
+  ctx.X_WB = problem.G[static_cast<std::size_t>(pose_index)];
+  ctx.task = settings.task;
+  ctx.seed = settings.seed;
+  ctx.stream = static_cast<std::uint64_t>(pose_index);
+  return ctx;
+}
+
 std::size_t GreedyPlacementSelector::select(const ReachabilityRelation& R) const {
   std::size_t best = 0;
   std::size_t best_count = 0;
@@ -40,14 +52,8 @@ Solution planCombined(const CombinedProblem& problem, const CombinedSettings& se
     part.pose_index = R.pose[i];
     part.X_WB = problem.G[static_cast<std::size_t>(part.pose_index)];
     part.reachable_points = static_cast<int>(R.sets[i].count());
-    coverage::PlacementContext ctx;
-    ctx.validator = problem.validator;
-    ctx.targets = &T;
-    ctx.X_WB = part.X_WB;
-    ctx.task = settings.task;
-    ctx.seed = settings.seed;
-    ctx.stream = static_cast<std::uint64_t>(part.pose_index);
-    part.plan = coverage::planCoverage(ctx, R.sets[i].ids(), planners);
+    part.plan = coverage::planCoverage(placementContext(problem, settings, part.pose_index),
+                                       R.sets[i].ids(), planners);
     ++sol.poses_considered;
     sol.guard_sampling_s += part.plan.guard_seconds;
     sol.trajectory_planning_s += part.plan.trajectory_seconds;

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -45,6 +46,9 @@ struct PlacementContext {
   TaskSettings task;
   std::uint64_t seed = 0;    ///< run seed
   std::uint64_t stream = 0;  ///< placement stream id (derives every random choice)
+  /// Optional: a known valid configuration covering target t from this placement (or null);
+  /// guard samplers may add it to their candidates.
+  std::function<const Eigen::VectorXd*(int t)> known_solution;
 };
 
 /// Tool focus point of the configuration whose FK is in @p data, world frame.

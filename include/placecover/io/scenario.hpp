@@ -34,6 +34,16 @@ struct AlgorithmSettings {
   int max_placements = 0;                  ///< 0: no limit
   std::uint64_t edge_max_samples = 20000;  ///< BiRRT sample budget per edge (0: time only)
   double edge_check_step = 0.01;           ///< rad or m: dense re-validation step of edge paths
+  /// "paper": the published method bit for bit (map relation, greedy); "best" (default): the
+  /// verified relation with the lazy greedy selector and redundancy pruning.
+  std::string mode = "best";
+  std::string selector = "lazy";      ///< greedy | lazy | ilp (mode paper: greedy)
+  std::string relation = "verified";  ///< map | map_oriented | verified (mode paper: map*)
+  std::string improve = "ilp";        ///< none | ilp: set-cover step after the greedy (verified)
+  int reach_dilation = 1;             ///< voxels added to the map's reach bound (verified)
+  int verify_ik_attempts = 4;         ///< IK attempts per verified pair
+  bool prune_redundant = true;        ///< drop redundant partial solutions (mode best)
+  double ilp_time_limit = 10.0;       ///< s, CBC limit of selector ilp
 };
 
 /// How to obtain the reachability map.

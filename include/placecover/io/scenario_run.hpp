@@ -9,6 +9,7 @@
 
 #include "placecover/io/scenario.hpp"
 #include "placecover/placement/combined_planner.hpp"
+#include "placecover/placement/verified_planner.hpp"
 #include "placecover/reachability/reachability_map.hpp"
 
 namespace placecover::io {
@@ -48,7 +49,15 @@ coverage::CoveragePlanners paperPlanners(const Scenario& scenario);
 /// Settings of Algorithm 1 from the scenario.
 placement::CombinedSettings combinedSettings(const Scenario& scenario, std::uint64_t seed);
 
-/// Runs Algorithm 1 on a prepared scenario.
+/// Settings of the verified planner (mode best) from the scenario.
+placement::VerifiedPlanSettings verifiedSettings(const Scenario& scenario);
+
+/// Sets algorithm.mode to @p mode ("paper" | "best") with that mode's selector, relation and
+/// pruning defaults (the CLI's --mode). @throws InvalidArgument for another name.
+void applyMode(Scenario& scenario, const std::string& mode);
+
+/// Runs Algorithm 1 on a prepared scenario: planCombined for the map relations (mode paper),
+/// planVerified for the verified relation (mode best).
 placement::Solution runPlanner(const PreparedScenario& prepared,
                                const coverage::CoveragePlanners& planners,
                                const placement::CombinedProgress& progress = {});

@@ -8,6 +8,9 @@
 
 namespace placecover::io {
 
+/// The resolved settings of @p scenario (solution.json key `config`).
+nlohmann::json configToJson(const Scenario& scenario);
+
 /// The solution document: metrics, partial solutions (base pose, guards, trajectory), target
 /// points, candidate poses with their initial reachable-point counts.
 nlohmann::json solutionToJson(const PreparedScenario& prepared, const placement::Solution& sol);

@@ -30,6 +30,34 @@ class Bitset {
   void subtract(const Bitset& other) {
     for (std::size_t k = 0; k < words_.size(); ++k) words_[k] &= ~other.words_[k];
   }
+  /// this ∩ other
+  void intersect(const Bitset& other) {
+    for (std::size_t k = 0; k < words_.size(); ++k) words_[k] &= other.words_[k];
+  }
+  /// this ∪ other
+  void unite(const Bitset& other) {
+    for (std::size_t k = 0; k < words_.size(); ++k) words_[k] |= other.words_[k];
+  }
+  /// |this ∩ other|
+  std::size_t countAnd(const Bitset& other) const {
+    std::size_t c = 0;
+    for (std::size_t k = 0; k < words_.size(); ++k) {
+      c += static_cast<std::size_t>(std::popcount(words_[k] & other.words_[k]));
+    }
+    return c;
+  }
+  /// |this \ other|
+  std::size_t countAndNot(const Bitset& other) const {
+    std::size_t c = 0;
+    for (std::size_t k = 0; k < words_.size(); ++k) {
+      c += static_cast<std::size_t>(std::popcount(words_[k] & ~other.words_[k]));
+    }
+    return c;
+  }
+  /// Sets every id in [0, size).
+  void setAll() {
+    for (std::size_t i = 0; i < size_; ++i) set(i);
+  }
   /// Set ids, ascending.
   std::vector<int> ids() const {
     std::vector<int> out;
@@ -41,6 +69,16 @@ class Bitset {
     return out;
   }
   std::size_t size() const { return size_; }
+  /// The 64-bit words (id i is bit i % 64 of word i / 64), for serialisation.
+  const std::vector<std::uint64_t>& words() const { return words_; }
+  /// Replaces the words; bits at or above size() are cleared. @return false on a word-count
+  /// mismatch (nothing changed).
+  bool assignWords(const std::vector<std::uint64_t>& words) {
+    if (words.size() != words_.size()) return false;
+    words_ = words;
+    if (size_ % 64 != 0) words_.back() &= (std::uint64_t{1} << (size_ % 64)) - 1U;
+    return true;
+  }
   bool operator==(const Bitset&) const = default;
 
  private:

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "placecover/coverage/coverage_planner.hpp"
 #include "placecover/placement/reachability_relation.hpp"
@@ -40,6 +41,10 @@ struct CombinedSettings {
   int max_placements = 0;  ///< stop after this many partial solutions (0: no limit)
 };
 
+/// The context of planning candidate @p pose_index of @p problem (its stream is the pose index).
+coverage::PlacementContext placementContext(const CombinedProblem& problem,
+                                            const CombinedSettings& settings, int pose_index);
+
 /// One base placement and its coverage trajectory.
 struct PartialSolution {
   int pose_index = -1;  ///< into CombinedProblem::G
@@ -48,6 +53,24 @@ struct PartialSolution {
   coverage::CoveragePlan plan;
   double elapsed_s = 0.0;         ///< planner wall time when this partial solution was done
   std::size_t covered_total = 0;  ///< points covered by this and all earlier partial solutions
+};
+
+/// What the verified relation and its selector did (mode best).
+struct SelectionReport {
+  bool verified = false;            ///< the verified relation was used
+  std::string selector = "greedy";  ///< greedy | lazy | ilp
+  std::string relation = "map";     ///< map | map_oriented | verified
+  std::size_t bound_pairs = 0;      ///< pose x point pairs allowed by the reach bound
+  std::size_t pairs_checked = 0;    ///< pairs checked with IK + validator
+  std::size_t pairs_coverable = 0;  ///< of those, coverable
+  std::size_t poses_touched = 0;    ///< poses with at least one checked pair
+  int greedy_placements = -1;       ///< size of the greedy cover of the verified relation
+  std::string improve = "none";     ///< none | ilp
+  double verification_s = 0.0;      ///< wall time of the pair checks (s)
+  int pruned_placements = 0;        ///< redundant partial solutions dropped after planning
+  int ilp_placements = -1;          ///< placements of the ILP cover (selector ilp; -1: not run)
+  int ilp_lower_bound = -1;         ///< its lower bound
+  std::string ilp_status;           ///< "optimal" | "time limit" | "empty"
 };
 
 /// The planner's result.
@@ -62,6 +85,7 @@ struct Solution {
   double trajectory_planning_s = 0.0;
   double tsp_s = 0.0;
   double total_s = 0.0;
+  SelectionReport selection;
   /// Guards over all partial solutions.
   std::size_t guardCount() const {
     std::size_t n = 0;

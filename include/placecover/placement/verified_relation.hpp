@@ -1,0 +1,121 @@
+#pragma once
+/// @file
+/// The verified reachability relation: target point t is coverable from candidate pose p when
+/// a configuration that passes the full StateValidator at p (limits, stability, self and
+/// environment collision) has its tool focus within the coverage radius of t. Configurations come
+/// from IK with the guard task (tool focus on a target point, tool axis within the normal
+/// tolerance of its inward normal). A pose is checked once, against every point a conservative
+/// reach bound from the map allows, and only when a selector asks for it (lazily).
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "placecover/coverage/coverage_types.hpp"
+#include "placecover/placement/bitset.hpp"
+#include "placecover/reachability/reachability_map.hpp"
+#include "placecover/robot/ik.hpp"
+
+namespace placecover::placement {
+
+/// A conservative reach test: the map's reached voxels (any quality, position only), dilated by
+/// a number of voxels, so that it holds every tool-origin position the IK can reach (the map is
+/// built by sampling, so voxels at the border of the workspace may be missing: the dilation
+/// covers them).
+class ReachBound {
+ public:
+  /// @param dilation voxels added in every direction (Chebyshev distance), >= 0
+  /// @throws InvalidArgument for a negative dilation
+  ReachBound(const reachability::ReachabilityMap& map, int dilation);
+  /// True when the tool origin may reach @p p_B (base frame, m).
+  bool mayReach(const Eigen::Vector3d& p_B) const;
+  /// Voxels of the dilated set.
+  std::size_t numFilled() const { return filled_; }
+
+ private:
+  double resolution_ = 1.0;
+  Eigen::Vector3i min_key_ = Eigen::Vector3i::Zero();
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
+  std::vector<std::uint8_t> cells_;
+  std::size_t filled_ = 0;
+};
+
+/// Settings of the verified relation.
+struct VerifySettings {
+  /// IK budget per pair (the guard sampler's budget by default).
+  robot::IkSettings ik{.max_iterations = 40, .max_attempts = 4};
+  int reach_dilation = 1;  ///< voxels of ReachBound's dilation
+};
+
+/// Counters of the verification work.
+struct VerifyStats {
+  std::size_t bound_pairs = 0;      ///< pairs allowed by the reach bound (all poses)
+  std::size_t pairs_checked = 0;    ///< pairs checked with IK so far
+  std::size_t pairs_coverable = 0;  ///< of those, coverable
+  std::size_t poses_touched = 0;    ///< poses with at least one checked pair
+  double bound_seconds = 0.0;       ///< computing the reach bound sets (s)
+  double verify_seconds = 0.0;      ///< IK checks (s, wall)
+};
+
+/// The lazily verified relation over G x T. verify() is not thread-safe (it runs its checks in
+/// parallel itself); the results depend only on (seed, pose index, point id), never on the order
+/// of the calls or the thread count.
+class VerifiedRelation {
+ public:
+  /// Computes the reach-bound sets of every pose (in parallel). The referenced objects must
+  /// outlive the relation.
+  VerifiedRelation(std::shared_ptr<const constraints::StateValidator> validator,
+                   const coverage::TargetPoints& targets, const std::vector<Eigen::Isometry3d>& G,
+                   const reachability::ReachabilityMap& map, const coverage::TaskSettings& task,
+                   const VerifySettings& settings, std::uint64_t seed);
+  ~VerifiedRelation();
+  VerifiedRelation(const VerifiedRelation&) = delete;
+  VerifiedRelation& operator=(const VerifiedRelation&) = delete;
+
+  /// Number of poses.
+  std::size_t size() const { return bound_.size(); }
+  /// U(p): points whose tool-origin position passes the reach bound from pose @p g.
+  const Bitset& bound(std::size_t g) const { return bound_[g]; }
+  /// On the first call for @p g: checks g against every point of bound(g) (points delta/2
+  /// apart first, then those not yet covered by a found configuration). Returns the coverable
+  /// points of g.
+  const Bitset& verify(std::size_t g);
+  /// Checks every pose against its whole bound, in parallel over poses (the eager relation).
+  void verifyEverything();
+  /// Coverable points of g among the checked ones.
+  const Bitset& coverable(std::size_t g) const { return coverable_[g]; }
+  /// Checked points of g.
+  const Bitset& checked(std::size_t g) const { return checked_[g]; }
+  /// The configuration that proved (g, t) coverable, or null when it is not (or not checked).
+  const Eigen::VectorXd* solution(std::size_t g, int t) const;
+  /// Work so far.
+  const VerifyStats& stats() const { return stats_; }
+
+  /// One pair check (IK + validator), deterministic in (seed, g, t); exposed for tests.
+  bool checkPair(std::size_t g, int t, Eigen::VectorXd* q_out) const;
+
+ private:
+  struct Pool;
+  void checkPoints(std::size_t g, const std::vector<int>& todo);
+  std::vector<char> checkBatch(std::size_t g, const std::vector<int>& ids,
+                               std::vector<Eigen::VectorXd>& q) const;
+  void markCovered(std::size_t g, const Eigen::VectorXd& q,
+                   std::vector<std::pair<int, Eigen::VectorXd>>& found);
+
+  std::shared_ptr<const constraints::StateValidator> validator_;
+  const coverage::TargetPoints& T_;
+  const std::vector<Eigen::Isometry3d>& G_;
+  coverage::TaskSettings task_;
+  VerifySettings settings_;
+  std::uint64_t seed_;
+  std::vector<Bitset> bound_;
+  std::vector<Bitset> checked_;
+  std::vector<Bitset> coverable_;
+  std::vector<std::vector<std::pair<int, Eigen::VectorXd>>> solutions_;  // sorted by point id
+  VerifyStats stats_;
+  std::unique_ptr<Pool> pool_;
+  std::vector<int> hits_;
+};
+
+}  // namespace placecover::placement

@@ -1,0 +1,267 @@
+// The verified relation, the lazy greedy selector and redundancy pruning (mode best).
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cstdlib>
+
+#include "../support/temp_dir.hpp"
+#include "placecover/core/error.hpp"
+#include "placecover/io/scenario_run.hpp"
+#include "placecover/placement/lazy_greedy.hpp"
+#include "placecover/placement/set_cover.hpp"
+#include "placecover/placement/verified_planner.hpp"
+
+namespace placecover::placement {
+namespace {
+
+// A table with the humanoid standing on a grid on both long sides (more poses than the bundled
+// small scenario, so that the greedy order is not trivial).
+const char* kTableRing = R"(
+name: table_ring
+robot: ROBOT
+environment:
+  - {name: table, box: {size: [0.8, 0.6, 0.8]}, xyz: [0, 0, 0.4]}
+targets:
+  - {name: top, rectangle: {size: [0.7, 0.5]}, xyz: [0, 0, 0.801]}
+placements:
+  grid:
+    - {min: [-0.6, -0.9], max: [0.6, -0.7], spacing: 0.2, yaw_count: 4, yaw_offset: 1.5707963}
+    - {min: [-0.6, 0.7], max: [0.6, 0.9], spacing: 0.2, yaw_count: 4, yaw_offset: 1.5707963}
+task: {coverage_radius: 0.1, normal_tolerance: 0.6, standoff: 0.05}
+algorithm: {target_points: 80, n_guards: 6, f_max: 6, edge_time_limit: 10.0}
+reachability: {resolution: 0.08, samples: 100000, directions: 32}
+)";
+
+class Verified : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const auto dir = std::filesystem::temp_directory_path() / "placecover-test-cache";
+    ::setenv("PLACECOVER_CACHE_DIR", dir.c_str(), 0);
+    std::string text = kTableRing;
+    const std::string robot = std::string(PLACECOVER_SOURCE_DIR) + "/robots/humanoid/robot.yaml";
+    text.replace(text.find("ROBOT"), 5, robot);
+    static testing::TempDir tmp;
+    prepared_ = new io::PreparedScenario(
+        io::prepareScenario(io::loadScenario(tmp.write("s.yaml", text)), 3));
+  }
+  static void TearDownTestSuite() {
+    delete prepared_;
+    prepared_ = nullptr;
+  }
+  static VerifiedRelation relation(VerifySettings vs = {}) {
+    const auto& p = *prepared_;
+    return {p.validator, *p.targets, p.G, *p.map, p.scenario.task, vs, p.seed};
+  }
+  static io::PreparedScenario* prepared_;
+};
+io::PreparedScenario* Verified::prepared_ = nullptr;
+
+TEST_F(Verified, BoundHoldsEveryPairTheIkCanCoverAndTheRelationEveryDirectPair) {
+  const auto& p = *prepared_;
+  VerifiedRelation rel = relation();
+  ASSERT_GT(p.G.size(), 20U);
+  std::size_t direct = 0;
+  for (std::size_t g = 0; g < rel.size(); ++g) {
+    const Bitset& coverable = rel.verify(g);
+    for (std::size_t t = 0; t < p.targets->size(); ++t) {
+      // Brute force over every pair, also those the bound rules out.
+      if (!rel.checkPair(g, static_cast<int>(t), nullptr)) continue;
+      ++direct;
+      EXPECT_TRUE(rel.bound(g).test(t)) << "pose " << g << " point " << t;
+      EXPECT_TRUE(coverable.test(t)) << "pose " << g << " point " << t;
+    }
+  }
+  EXPECT_GT(direct, 100U);
+}
+
+TEST_F(Verified, EveryCoverablePointHasAValidConfigurationWithinTheRadius) {
+  const auto& p = *prepared_;
+  VerifiedRelation rel = relation();
+  constraints::ValidatorData vd(*p.validator);
+  robot::RobotData rd(p.validator->robot());
+  std::size_t n = 0;
+  for (std::size_t g = 0; g < rel.size(); ++g) {
+    for (int t : rel.verify(g).ids()) {
+      const Eigen::VectorXd* q = rel.solution(g, t);
+      ASSERT_NE(q, nullptr);
+      ASSERT_TRUE(p.validator->isValid(vd, *q, p.G[g]));
+      robot::toolForwardKinematics(p.validator->robot(), rd, *q);
+      const Eigen::Vector3d focus =
+          coverage::toolFocus(p.validator->robot(), rd, p.G[g], p.scenario.task.standoff);
+      EXPECT_LT((focus - p.targets->p_W[static_cast<std::size_t>(t)]).norm(),
+                p.scenario.task.coverage_radius);
+      ++n;
+    }
+    EXPECT_EQ(rel.solution(g, -1), nullptr);
+  }
+  EXPECT_EQ(n, rel.stats().pairs_coverable);
+}
+
+TEST_F(Verified, LazyGreedyPicksTheEagerGreedySequenceAndVerifiesFewerPoses) {
+  const auto& p = *prepared_;
+  VerifiedRelation eager = relation();
+  eager.verifyEverything();
+  std::vector<Bitset> sets;
+  Bitset coverable(p.targets->size());
+  for (std::size_t g = 0; g < eager.size(); ++g) {
+    sets.push_back(eager.coverable(g));
+    coverable.unite(eager.coverable(g));
+  }
+  const std::vector<int> expected = greedySetCover(sets, p.targets->size(), coverable.count());
+  VerifiedRelation lazy_rel = relation();
+  Bitset all(p.targets->size());
+  all.setAll();
+  const std::vector<int> picks = lazyGreedyCover(lazy_rel, all);
+  EXPECT_EQ(picks, expected);
+  EXPECT_GE(picks.size(), 2U);
+  EXPECT_LT(lazy_rel.stats().poses_touched, eager.stats().poses_touched);
+  EXPECT_LT(lazy_rel.stats().pairs_checked, eager.stats().pairs_checked);
+}
+
+TEST_F(Verified, RelationDoesNotDependOnTheThreadCountOrTheCallOrder) {
+  Bitset a_all;
+  Bitset b_all;
+  std::vector<Bitset> a;
+  std::vector<Bitset> b;
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+    VerifiedRelation rel = relation();
+    for (std::size_t g = 0; g < rel.size(); ++g) a.push_back(rel.verify(g));
+  }
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+    VerifiedRelation rel = relation();
+    b.resize(rel.size());
+    for (std::size_t g = rel.size(); g-- > 0;) b[g] = rel.verify(g);
+  }
+  EXPECT_EQ(a, b);
+}
+
+TEST_F(Verified, IlpNeedsNoMorePlacementsThanTheGreedyAndPlansCoverEverything) {
+  const auto& p = *prepared_;
+  CombinedProblem problem{p.validator, p.targets.get(), p.G, p.map.get()};
+  const auto cs = io::combinedSettings(p.scenario, p.seed);
+  const auto planners = io::paperPlanners(p.scenario);
+  VerifiedPlanSettings vs;
+  vs.improve = ImproveKind::kNone;
+  const Solution greedy = planVerified(problem, cs, vs, planners);
+  vs.improve = ImproveKind::kIlp;
+  const Solution ilp = planVerified(problem, cs, vs, planners);
+  vs.selector = SelectorKind::kIlp;
+  const Solution full = planVerified(problem, cs, vs, planners);
+  EXPECT_LE(ilp.selection.ilp_placements, ilp.selection.greedy_placements);
+  EXPECT_LE(full.selection.ilp_lower_bound, full.selection.ilp_placements);
+  EXPECT_LE(full.selection.ilp_placements, ilp.selection.ilp_placements);
+  EXPECT_LE(ilp.partials.size(), greedy.partials.size());
+  // Planning loses nothing here: every coverable point gets covered in every variant.
+  VerifiedRelation rel = relation();
+  rel.verifyEverything();
+  Bitset coverable(p.targets->size());
+  for (std::size_t g = 0; g < rel.size(); ++g) coverable.unite(rel.coverable(g));
+  for (const Solution* s : {&greedy, &ilp, &full}) {
+    EXPECT_EQ(s->covered.size(), coverable.count());
+  }
+}
+
+TEST_F(Verified, SameSeedSameSolutionAtOneAndTwoThreadsInBothModes) {
+  for (const std::string mode : {"paper", "best"}) {
+    io::PreparedScenario p = *prepared_;
+    io::applyMode(p.scenario, mode);
+    auto run = [&](int threads) {
+      tbb::global_control c(tbb::global_control::max_allowed_parallelism, threads);
+      const Solution s = io::runPlanner(p, io::paperPlanners(p.scenario));
+      std::vector<std::vector<int>> out;
+      for (const auto& part : s.partials) {
+        out.push_back(part.plan.covered);
+        out.back().push_back(part.pose_index);
+        out.back().push_back(static_cast<int>(part.plan.trajectory.size()));
+      }
+      return out;
+    };
+    EXPECT_EQ(run(1), run(2)) << mode;
+  }
+}
+
+// Three placements side by side; the middle one's points lie within the radius of the outer ones'
+// guards, so it is dropped and its points move to them.
+TEST(PruneRedundant, DropsCoveredPartialSolutionsAndKeepsEveryPoint) {
+  std::vector<Eigen::Vector3d> p;
+  std::vector<Eigen::Vector3d> n;
+  for (int i = 0; i < 5; ++i) {
+    p.emplace_back(0.1 * i, 0, 0);
+    n.emplace_back(0, 0, 1);
+  }
+  const coverage::TargetPoints T(p, n);
+  auto part = [](std::vector<Eigen::Vector3d> guards, std::vector<std::vector<int>> covered) {
+    PartialSolution s;
+    for (std::size_t k = 0; k < guards.size(); ++k) {
+      coverage::Guard g;
+      g.p_W = guards[k];
+      g.covered = covered[k];
+      s.plan.guards.push_back(g);
+      s.plan.covered.insert(s.plan.covered.end(), covered[k].begin(), covered[k].end());
+    }
+    std::sort(s.plan.covered.begin(), s.plan.covered.end());
+    return s;
+  };
+  Solution sol;
+  sol.target_count = 5;
+  sol.partials.push_back(part({{0.05, 0, 0}}, {{0, 1}}));
+  sol.partials.push_back(part({{0.2, 0, 0}}, {{2}}));
+  sol.partials.push_back(part({{0.35, 0, 0}}, {{3, 4}}));
+  const double radius = 0.16;
+  EXPECT_EQ(pruneRedundantPartials(sol, T, radius), 1);
+  ASSERT_EQ(sol.partials.size(), 2U);
+  std::vector<int> all;
+  for (const auto& s : sol.partials) {
+    for (const auto& g : s.plan.guards) {
+      for (int t : g.covered) {
+        EXPECT_LT((T.p_W[static_cast<std::size_t>(t)] - g.p_W).norm(), radius);
+        all.push_back(t);
+      }
+    }
+  }
+  std::sort(all.begin(), all.end());
+  EXPECT_EQ(all, (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(sol.partials.back().covered_total, 5U);
+  // Nothing else is redundant now.
+  EXPECT_EQ(pruneRedundantPartials(sol, T, radius), 0);
+}
+
+TEST(ScenarioStrategy, UnknownOrContradictoryNamesAreOneLineErrors) {
+  testing::TempDir dir;
+  const std::string robot = std::string(PLACECOVER_SOURCE_DIR) + "/robots/humanoid/robot.yaml";
+  const std::string base = "robot: " + robot +
+                           "\nplacements: {poses: [[0, -0.75, 0]]}\n"
+                           "targets: [{rectangle: {size: [1, 1]}}]\n";
+  auto err = [&](const std::string& name, const std::string& algorithm) {
+    const auto f = dir.write(name, base + "algorithm: " + algorithm + "\n");
+    try {
+      const io::Scenario s = io::loadScenario(f);
+      return "(no error) " + s.algorithm.mode + " " + s.algorithm.selector + " " +
+             s.algorithm.relation + " " + s.algorithm.improve;
+    } catch (const Error& e) {
+      return std::string(e.what()).substr(f.string().size());
+    }
+  };
+  EXPECT_EQ(err("a.yaml", "{mode: fast}"),
+            ": key 'algorithm.mode': unknown name 'fast' (expected paper | best)");
+  EXPECT_EQ(err("b.yaml", "{selector: best}"),
+            ": key 'algorithm.selector': unknown name 'best' (expected greedy | lazy | ilp)");
+  EXPECT_EQ(err("c.yaml", "{relation: exact}"),
+            ": key 'algorithm.relation': unknown name 'exact' (expected map | map_oriented | "
+            "verified)");
+  EXPECT_EQ(err("d.yaml", "{selector: lazy, relation: map}"),
+            ": key 'algorithm.selector': lazy needs relation verified, got map");
+  EXPECT_EQ(err("e.yaml", "{mode: paper, selector: ilp}"),
+            ": key 'algorithm.mode': paper uses selector greedy with relation map or map_oriented");
+  EXPECT_EQ(err("f.yaml", "{mode: paper}"), "(no error) paper greedy map none");
+  EXPECT_EQ(err("g.yaml", "{mode: paper, orientation_aware: true}"),
+            "(no error) paper greedy map_oriented none");
+  EXPECT_EQ(err("h.yaml", "{target_points: 10}"), "(no error) best lazy verified ilp");
+  EXPECT_EQ(err("i.yaml", "{improve: always}"),
+            ": key 'algorithm.improve': unknown name 'always' (expected none | ilp)");
+}
+
+}  // namespace
+}  // namespace placecover::placement
