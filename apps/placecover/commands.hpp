@@ -20,6 +20,9 @@ void addReachmapCommands(CLI::App& app, int& exit_code);
 /// Adds `evaluate SCENARIO.yaml --runs N`.
 void addEvaluateCommand(CLI::App& app, int& exit_code);
 
+/// Adds `bound SCENARIO.yaml [--coverage F] [--out DIR]`.
+void addBoundCommand(CLI::App& app, int& exit_code);
+
 /// Adds `plan SCENARIO.yaml`.
 void addPlanCommand(CLI::App& app, int& exit_code);
 

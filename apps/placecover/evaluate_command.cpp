@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "placecover/core/atomic_file.hpp"
+#include "placecover/io/bound.hpp"
 #include "placecover/io/evaluation.hpp"
 #include "placecover/io/solution_json.hpp"
 #include "thread_limit.hpp"
@@ -21,6 +22,8 @@ struct EvaluateOptions {
   int threads = 0;
   std::string out;
   std::string mode;
+  double coverage = 0.967;
+  bool bound = false;
 };
 
 std::string figureCsv(const nlohmann::json& summary) {
@@ -45,9 +48,9 @@ std::string fig8Csv(const nlohmann::json& summary) {
   return out;
 }
 
-void printTable(const nlohmann::json& summary) {
+void printTable(const nlohmann::json& summary, const std::vector<io::RunMetrics>& runs) {
   std::printf("\n%-32s %14s %14s\n", "metric", "mean", "std");
-  for (const auto& field : io::metricFields()) {
+  for (const auto& field : io::fieldsOf(runs)) {
     const auto& ms = summary["metrics"][field.first];
     std::printf("%-32s %14.4f %14.4f\n", field.first.c_str(), ms["mean"].get<double>(),
                 ms["std"].get<double>());
@@ -66,6 +69,11 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
                   "paper | best: override algorithm.mode (and reset selector, relation and "
                   "pruning to that mode's defaults)")
       ->check(CLI::IsMember({"paper", "best"}));
+  cmd->add_option("--coverage", opts->coverage,
+                  "coverage target of placements_at_coverage and the bound, in (0, 1]")
+      ->check(CLI::Range(1e-9, 1.0));
+  cmd->add_flag("--bound", opts->bound,
+                "also compute the set-cover optimum per run (placecover bound; cached)");
   cmd->add_option("--out", opts->out, "output folder (default: out/<scenario name>-eval)");
   cmd->callback([opts, &exit_code] {
     const auto limit = limitThreads(opts->threads);
@@ -81,21 +89,32 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
       const std::uint64_t seed = first + static_cast<std::uint64_t>(i);
       const io::PreparedScenario prepared = io::reseedScenario(base, seed);
       const placement::Solution sol = io::runPlanner(prepared, planners);
-      runs.push_back(io::runMetrics(sol, seed));
+      runs.push_back(io::runMetrics(sol, seed, opts->coverage));
+      if (opts->bound) {
+        io::BoundSettings bs;
+        bs.coverage = opts->coverage;
+        io::addBound(runs.back(), io::computeBound(prepared, bs));
+      }
       if (i == 0) {
         io::writeJson(out / "run_000" / "solution.json", io::solutionToJson(prepared, sol));
       }
+      std::string bound;
+      if (opts->bound) {
+        bound = ", optimum " + std::to_string(static_cast<int>(runs.back().bound_placements)) +
+                " (lower bound " + std::to_string(static_cast<int>(runs.back().bound_lower)) + ")";
+      }
       std::fprintf(stderr,
-                   "run %d/%d (seed %llu): %zu partial solutions, coverage %.1f %%, %.1f s\n",
+                   "run %d/%d (seed %llu): %zu partial solutions%s, coverage %.1f %%, %.1f s\n",
                    i + 1, opts->runs, static_cast<unsigned long long>(seed), sol.partials.size(),
-                   100.0 * sol.coverage(), sol.total_s);
+                   bound.c_str(), 100.0 * sol.coverage(), sol.total_s);
     }
-    const nlohmann::json summary = io::summaryToJson(scenario, runs, "run_000/solution.json");
+    const nlohmann::json summary =
+        io::summaryToJson(scenario, runs, "run_000/solution.json", opts->coverage);
     writeFileAtomic(out / "runs.csv", io::runsCsv(runs));
     writeFileAtomic(out / "fig7.csv", figureCsv(summary));
     writeFileAtomic(out / "fig8.csv", fig8Csv(summary));
     io::writeJson(out / "summary.json", summary);
-    printTable(summary);
+    printTable(summary, runs);
     std::printf("wrote %s/{summary.json,runs.csv,fig7.csv,fig8.csv,run_000/solution.json}\n",
                 out.string().c_str());
     exit_code = kExitOk;

@@ -18,6 +18,7 @@ int run(int argc, char** argv) {
   addPlanCommand(app, exit_code);
   addReportCommand(app, exit_code);
   addEvaluateCommand(app, exit_code);
+  addBoundCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

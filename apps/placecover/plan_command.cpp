@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "placecover/io/bound.hpp"
 #include "placecover/io/scenario_run.hpp"
 #include "placecover/io/solution_json.hpp"
 #include "thread_limit.hpp"
@@ -20,6 +21,7 @@ struct PlanOptions {
   int threads = 0;
   std::string out;
   std::string mode;
+  bool bound = false;
 };
 
 void printSummary(const io::PreparedScenario& p, const placement::Solution& sol) {
@@ -39,10 +41,21 @@ void printSummary(const io::PreparedScenario& p, const placement::Solution& sol)
       100.0 * sol.coverage(), sol.covered.size(), sol.target_count, sol.partials.size(), p.G.size(),
       p.candidates_total);
   std::printf(
-      "runtime [s]: reachability %.3f, guard sampling %.3f, trajectory planning %.3f, "
-      "TSP %.4f, map %.2f%s\n",
-      sol.reachability_s, sol.guard_sampling_s, sol.trajectory_planning_s, sol.tsp_s, p.map_seconds,
+      "runtime [s]: reachability %.3f, verification %.3f, guard sampling %.3f, trajectory "
+      "planning %.3f, TSP %.4f, map %.2f%s\n",
+      sol.reachability_s, sol.selection.verification_s, sol.guard_sampling_s,
+      sol.trajectory_planning_s, sol.tsp_s, p.map_seconds,
       p.map_from_cache ? " (cached)" : " (built)");
+  const auto& sel = sol.selection;
+  if (sel.verified) {
+    std::printf(
+        "selection: relation %s, selector %s, improve %s; %zu of %zu bound pairs checked on %zu "
+        "poses; greedy cover %d, ILP %d (bound %d, %s), %d redundant dropped\n",
+        sel.relation.c_str(), sel.selector.c_str(), sel.improve.c_str(), sel.pairs_checked,
+        sel.bound_pairs, sel.poses_touched, sel.greedy_placements, sel.ilp_placements,
+        sel.ilp_lower_bound, sel.ilp_status.empty() ? "-" : sel.ilp_status.c_str(),
+        sel.pruned_placements);
+  }
   if (sol.covered.empty()) {
     std::printf(
         "no target point is reachable from any candidate placement: check the "
@@ -61,6 +74,9 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
                   "paper | best: override algorithm.mode (and reset selector, relation and "
                   "pruning to that mode's defaults)")
       ->check(CLI::IsMember({"paper", "best"}));
+  cmd->add_flag("--bound", opts->bound,
+                "also compute the set-cover optimum of the verified relation (as `placecover "
+                "bound`, cached) and store it in solution.json");
   cmd->add_option("--out", opts->out, "output folder (default: out/<scenario name>)");
   cmd->callback([opts, &exit_code] {
     const auto limit = limitThreads(opts->threads);
@@ -81,8 +97,21 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
         io::runPlanner(prepared, io::paperPlanners(prepared.scenario), progress);
     if (tty) std::fprintf(stderr, "\n");
     const auto file = std::filesystem::path(out) / "solution.json";
-    io::writeJson(file, io::solutionToJson(prepared, sol));
+    nlohmann::json doc = io::solutionToJson(prepared, sol);
+    std::optional<io::BoundResult> bound;
+    if (opts->bound) {
+      bound = io::computeBound(prepared, {}, status);
+      doc["bound"] = io::boundSummaryJson(*bound);
+    }
+    io::writeJson(file, doc);
     printSummary(prepared, sol);
+    if (bound) {
+      const auto& c = bound->full.cover;
+      std::printf("placements: %zu (%s %zu, lower bound %d, %zu coverable points)\n",
+                  sol.partials.size(),
+                  c.status == placement::SetCoverStatus::kOptimal ? "optimum" : "best known",
+                  c.chosen.size(), c.lower_bound, bound->coverable_points);
+    }
     std::printf("wrote %s\n", file.string().c_str());
     exit_code = kExitOk;
   });

@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+
+#include "placecover/io/bound.hpp"
+#include "placecover/io/solution_json.hpp"
 
 namespace placecover::io {
 
-RunMetrics runMetrics(const placement::Solution& sol, std::uint64_t seed) {
+RunMetrics runMetrics(const placement::Solution& sol, std::uint64_t seed, double coverage_target) {
   RunMetrics m;
   m.seed = seed;
   m.partial_solutions = static_cast<double>(sol.partials.size());
@@ -25,7 +29,28 @@ RunMetrics runMetrics(const placement::Solution& sol, std::uint64_t seed) {
   m.runtime_guard_sampling_s = sol.guard_sampling_s;
   m.runtime_trajectory_planning_s = sol.trajectory_planning_s;
   m.runtime_tsp_s = sol.tsp_s;
+  m.runtime_verification_s = sol.selection.verification_s;
+  m.placements_at_coverage = m.partial_solutions;
+  for (std::size_t k = 0; k < m.coverage_after.size(); ++k) {
+    if (m.coverage_after[k] >= coverage_target - 1e-12) {
+      m.placements_at_coverage = static_cast<double>(k + 1);
+      break;
+    }
+  }
   return m;
+}
+
+void addBound(RunMetrics& m, const BoundResult& b) {
+  m.has_bound = true;
+  m.bound_placements = static_cast<double>(b.full.cover.chosen.size());
+  m.bound_lower = b.full.cover.lower_bound;
+  m.bound_at_coverage = m.bound_placements;
+  if (b.partial) {
+    m.bound_at_coverage = b.partial->feasible ? static_cast<double>(b.partial->cover.chosen.size())
+                                              : std::numeric_limits<double>::quiet_NaN();
+  }
+  m.bound_gap = m.partial_solutions - m.bound_lower;
+  m.bound_coverable_points = static_cast<double>(b.coverable_points);
 }
 
 const std::vector<std::pair<std::string, double RunMetrics::*>>& metricFields() {
@@ -39,7 +64,28 @@ const std::vector<std::pair<std::string, double RunMetrics::*>>& metricFields() 
       {"runtime_reachability_s", &RunMetrics::runtime_reachability_s},
       {"runtime_guard_sampling_s", &RunMetrics::runtime_guard_sampling_s},
       {"runtime_trajectory_planning_s", &RunMetrics::runtime_trajectory_planning_s},
-      {"runtime_tsp_s", &RunMetrics::runtime_tsp_s}};
+      {"runtime_tsp_s", &RunMetrics::runtime_tsp_s},
+      {"runtime_verification_s", &RunMetrics::runtime_verification_s},
+      {"placements_at_coverage", &RunMetrics::placements_at_coverage}};
+  return fields;
+}
+
+const std::vector<std::pair<std::string, double RunMetrics::*>>& boundFields() {
+  static const std::vector<std::pair<std::string, double RunMetrics::*>> fields = {
+      {"bound_placements", &RunMetrics::bound_placements},
+      {"bound_lower", &RunMetrics::bound_lower},
+      {"bound_at_coverage", &RunMetrics::bound_at_coverage},
+      {"bound_gap", &RunMetrics::bound_gap},
+      {"bound_coverable_points", &RunMetrics::bound_coverable_points}};
+  return fields;
+}
+
+std::vector<std::pair<std::string, double RunMetrics::*>> fieldsOf(
+    const std::vector<RunMetrics>& runs) {
+  auto fields = metricFields();
+  const bool bound = !runs.empty() && std::all_of(runs.begin(), runs.end(),
+                                                  [](const auto& r) { return r.has_bound; });
+  if (bound) fields.insert(fields.end(), boundFields().begin(), boundFields().end());
   return fields;
 }
 
@@ -58,12 +104,13 @@ MeanStd meanStd(const std::vector<double>& v) {
 
 std::string runsCsv(const std::vector<RunMetrics>& runs) {
   std::string out = "run,seed";
-  for (const auto& [name, field] : metricFields()) out += "," + name;
+  const auto fields = fieldsOf(runs);
+  for (const auto& [name, field] : fields) out += "," + name;
   out += "\n";
   char buf[64];
   for (std::size_t i = 0; i < runs.size(); ++i) {
     out += std::to_string(i) + "," + std::to_string(runs[i].seed);
-    for (const auto& [name, field] : metricFields()) {
+    for (const auto& [name, field] : fields) {
       std::snprintf(buf, sizeof(buf), ",%.6g", runs[i].*field);
       out += buf;
     }
@@ -73,7 +120,7 @@ std::string runsCsv(const std::vector<RunMetrics>& runs) {
 }
 
 nlohmann::json summaryToJson(const Scenario& scenario, const std::vector<RunMetrics>& runs,
-                             const std::string& first_solution) {
+                             const std::string& first_solution, double coverage_target) {
   nlohmann::json doc;
   doc["format"] = "placecover-evaluation";
   doc["version"] = 1;
@@ -81,12 +128,14 @@ nlohmann::json summaryToJson(const Scenario& scenario, const std::vector<RunMetr
                      {"file", scenario.file.string()},
                      {"robot", scenario.robot->name()},
                      {"robot_file", scenario.robot_file.string()}};
+  doc["config"] = configToJson(scenario);
+  doc["coverage_target"] = coverage_target;
   doc["runs"] = runs.size();
   nlohmann::json seeds = nlohmann::json::array();
   for (const auto& r : runs) seeds.push_back(r.seed);
   doc["seeds"] = seeds;
   nlohmann::json metrics;
-  for (const auto& [name, field] : metricFields()) {
+  for (const auto& [name, field] : fieldsOf(runs)) {
     std::vector<double> v;
     v.reserve(runs.size());
     for (const auto& r : runs) v.push_back(r.*field);

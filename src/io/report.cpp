@@ -69,7 +69,7 @@ json metricsJson(const JsonReader& m) {
        {"total", "reachability", "guard_sampling", "trajectory_planning", "tsp"}) {
     rt[key] = r[key].number();
   }
-  for (const char* key : {"map_load_or_build", "setup"}) {
+  for (const char* key : {"map_load_or_build", "setup", "verification"}) {
     if (r.has(key)) rt[key] = r[key].number();
   }
   out["runtime_s"] = rt;
@@ -268,6 +268,13 @@ json solutionReportData(const json& solution, const fs::path& file, const Report
                       {"seed", s["seed"].number()}};
   data["task"] = {{"coverage_radius", sc.task.coverage_radius}, {"standoff", sc.task.standoff}};
   data["metrics"] = metricsJson(doc["metrics"]);
+  if (doc.has("bound")) {
+    const JsonReader b = doc["bound"];
+    if (b["status"].string() == "optimal") {
+      data["metrics"]["optimum_placements"] = b["best_placements"].number();
+    }
+    data["metrics"]["lower_bound"] = b["lower_bound"].number();
+  }
   data["joint_names"] = joints;
   data["robot"] = report_detail::robotData(sc);
   json env = json::array(), surfaces = json::array();

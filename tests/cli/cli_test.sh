@@ -69,5 +69,44 @@ else
   echo "FAIL: plan on small_humanoid did not write exactly solution.json"
 fi
 
+# Strategy names and the bound command.
+sed 's/colour: red/algorithm: {selector: fastest}/' "$tmp/unknown.yaml" >"$tmp/badsel.yaml"
+expect 2 "$tmp/badsel.yaml: key 'algorithm.selector': unknown name 'fastest'" -- \
+  "$bin" plan "$tmp/badsel.yaml" --out "$tmp/o5"
+expect 2 "run with --help" -- "$bin" plan "$src/scenarios/small_humanoid/scenario.yaml" \
+  --mode fast --out "$tmp/o6"
+expect 2 "coverage: expected a fraction in (0, 1], got 1.5" -- \
+  "$bin" bound "$src/scenarios/small_humanoid/scenario.yaml" --coverage 1.5 --out "$tmp/o7"
+expect 2 "time-limit: expected > 0 s" -- \
+  "$bin" bound "$src/scenarios/small_humanoid/scenario.yaml" --time-limit 0 --out "$tmp/o8"
+for d in o5 o6 o7 o8; do
+  if [ -e "$tmp/$d" ]; then
+    failed=$((failed + 1))
+    echo "FAIL: output $d left behind after an error"
+  else
+    passed=$((passed + 1))
+  fi
+done
+"$bin" bound "$src/scenarios/small_humanoid/scenario.yaml" --coverage 0.5 --out "$tmp/b" \
+  >"$tmp/bound.out" 2>/dev/null
+if python3 - "$tmp/b/bound.json" "$tmp/good/solution.json" <<'PY'; then
+import json, sys
+b = json.load(open(sys.argv[1]))
+s = json.load(open(sys.argv[2]))
+for key in ("optimum_placements", "lower_bound", "coverage", "coverable_points", "pairs_checked",
+            "runtime_s"):
+    assert key in b, key
+assert b["status"] == "optimal" and b["lower_bound"] == b["optimum_placements"] >= 1
+assert b["partial"]["best_placements"] <= b["optimum_placements"]
+# The plan of mode best needs no fewer placements than the optimum of the same relation.
+assert len(s["partial_solutions"]) >= b["optimum_placements"]
+assert s["config"]["algorithm"]["mode"] == "best"
+PY
+  passed=$((passed + 1))
+else
+  failed=$((failed + 1))
+  echo "FAIL: bound.json of small_humanoid: $(cat "$tmp/bound.out")"
+fi
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -48,7 +48,7 @@ function placementTable(data, viewer) {
 
 /** Table II: runtime per phase. */
 function runtimeTable(rt) {
-  const phases = [['reachability', 'reachability'], ['guard_sampling', 'guard sampling'],
+  const phases = [['reachability', 'reachability'], ['verification', 'verification (IK checks)'], ['guard_sampling', 'guard sampling'],
     ['trajectory_planning', 'trajectory planning'], ['tsp', 'TSP'], ['total', 'total (planning)'],
     ['map_load_or_build', 'map load / build'], ['setup', 'set-up']];
   const rows = phases.filter(([k]) => k in rt).map(([k, label]) => el('tr', k === 'total' ? { class: 'total' } : {},
@@ -105,7 +105,9 @@ export function buildPanel(panel, data, viewer) {
   const title = el('h1', {}, `placecover: ${data.scenario.name}`);
   const meta = el('p', { class: 'meta' }, `robot ${data.robot.name} · seed ${data.scenario.seed} · ${data.kind === 'evaluation' ? `evaluation of ${ev.runs} runs (3D view: ${ev.solution})` : 'single run'}`);
   const summary = el('div', { class: 'summary' }, ...[
-    ['coverage', `${f(100 * m.coverage, 1)} %`], ['partial solutions', m.partial_solutions], ['guards', m.guards],
+    ['coverage', `${f(100 * m.coverage, 1)} %`],
+    ['partial solutions', m.optimum_placements != null ? `${m.partial_solutions} (optimum ${m.optimum_placements})`
+      : m.lower_bound != null ? `${m.partial_solutions} (bound ≥ ${m.lower_bound})` : m.partial_solutions], ['guards', m.guards],
     ['path length', `${f(m.path_length_m, 1)} m`], ['runtime', `${f(m.runtime_s.total, 2)} s`],
     ['targets', `${m.covered_points} / ${m.target_points}`]].map(([k, v]) => el('div', {}, el('b', {}, String(v)), el('span', {}, k))));
   const charts = el('div', { class: 'charts' });

@@ -12,6 +12,8 @@
 
 namespace placecover::io {
 
+struct BoundResult;
+
 /// The metrics of one run.
 struct RunMetrics {
   std::uint64_t seed = 0;
@@ -25,15 +27,35 @@ struct RunMetrics {
   double runtime_guard_sampling_s = 0;
   double runtime_trajectory_planning_s = 0;
   double runtime_tsp_s = 0;
+  double runtime_verification_s = 0;  ///< verified relation's pair checks (mode best)
+  /// Partial solutions until the coverage reached the evaluation's coverage target (e.g. the
+  /// paper's 96.7 %); the run's count when it never did.
+  double placements_at_coverage = 0;
+  bool has_bound = false;        ///< the fields below are set (evaluate --bound)
+  double bound_placements = 0;   ///< fewest placements found by CBC for every coverable point
+  double bound_lower = 0;        ///< CBC's lower bound for that (== bound_placements if optimal)
+  double bound_at_coverage = 0;  ///< fewest placements found for the coverage target
+  double bound_gap = 0;          ///< partial_solutions - bound_lower
+  double bound_coverable_points = 0;
   std::vector<double> coverage_after;  ///< coverage after partial solution k (k = 1, 2, ...)
   std::vector<double> elapsed_after;   ///< planner time (s) after partial solution k
 };
 
-/// Metrics of @p sol.
-RunMetrics runMetrics(const placement::Solution& sol, std::uint64_t seed);
+/// Metrics of @p sol; @p coverage_target (fraction of the target points) sets
+/// placements_at_coverage.
+RunMetrics runMetrics(const placement::Solution& sol, std::uint64_t seed,
+                      double coverage_target = 0.967);
+
+/// Sets the bound fields of @p m from `placecover bound`'s result for the same seed.
+void addBound(RunMetrics& m, const BoundResult& bound);
 
 /// Names and accessors of the scalar metrics, in CSV / table order.
 const std::vector<std::pair<std::string, double RunMetrics::*>>& metricFields();
+/// The bound metrics (present when every run has_bound).
+const std::vector<std::pair<std::string, double RunMetrics::*>>& boundFields();
+/// metricFields(), plus boundFields() when every run of @p runs has a bound.
+std::vector<std::pair<std::string, double RunMetrics::*>> fieldsOf(
+    const std::vector<RunMetrics>& runs);
 
 /// Mean and (sample) standard deviation.
 struct MeanStd {
@@ -50,6 +72,6 @@ std::string runsCsv(const std::vector<RunMetrics>& runs);
 /// (runtime, coverage after every partial solution of every run), and @p first_solution (the
 /// relative path of one run's solution.json).
 nlohmann::json summaryToJson(const Scenario& scenario, const std::vector<RunMetrics>& runs,
-                             const std::string& first_solution);
+                             const std::string& first_solution, double coverage_target = 0.967);
 
 }  // namespace placecover::io
