@@ -27,6 +27,19 @@ expect() {
   fi
 }
 
+# no_output_left DIR...: none of the output folders exists after the failed commands.
+no_output_left() {
+  local d
+  for d in "$@"; do
+    if [ -e "$tmp/$d" ]; then
+      failed=$((failed + 1))
+      echo "FAIL: output $d left behind after an error"
+    else
+      passed=$((passed + 1))
+    fi
+  done
+}
+
 expect 2 "cannot open file" -- "$bin" robot check "$tmp/missing.yaml"
 printf '\n' >"$tmp/empty.yaml"
 expect 2 "$tmp/empty.yaml: file is empty" -- "$bin" robot check "$tmp/empty.yaml"
@@ -51,14 +64,7 @@ placements: {poses: [[0, 0, 0]]}
 YAML
 expect 2 "none of the 1 placements is valid" -- "$bin" plan "$tmp/noplace.yaml" --out "$tmp/o3"
 expect 2 "cannot open file" -- "$bin" plan "$tmp/nope.yaml" --out "$tmp/o4"
-for d in o1 o2 o3 o4; do
-  if [ -e "$tmp/$d" ]; then
-    failed=$((failed + 1))
-    echo "FAIL: output $d left behind after an error"
-  else
-    passed=$((passed + 1))
-  fi
-done
+no_output_left o1 o2 o3 o4
 
 # A good plan writes solution.json and nothing else (no temp files).
 "$bin" plan "$src/scenarios/small_humanoid/scenario.yaml" --out "$tmp/good" >/dev/null 2>&1
@@ -79,14 +85,7 @@ expect 2 "coverage: expected a fraction in (0, 1], got 1.5" -- \
   "$bin" bound "$src/scenarios/small_humanoid/scenario.yaml" --coverage 1.5 --out "$tmp/o7"
 expect 2 "time-limit: expected > 0 s" -- \
   "$bin" bound "$src/scenarios/small_humanoid/scenario.yaml" --time-limit 0 --out "$tmp/o8"
-for d in o5 o6 o7 o8; do
-  if [ -e "$tmp/$d" ]; then
-    failed=$((failed + 1))
-    echo "FAIL: output $d left behind after an error"
-  else
-    passed=$((passed + 1))
-  fi
-done
+no_output_left o5 o6 o7 o8
 "$bin" bound "$src/scenarios/small_humanoid/scenario.yaml" --coverage 0.5 --out "$tmp/b" \
   >"$tmp/bound.out" 2>/dev/null
 if python3 - "$tmp/b/bound.json" "$tmp/good/solution.json" <<'PY'; then
