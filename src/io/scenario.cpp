@@ -168,6 +168,12 @@ void readStrategy(const YamlNode& a, AlgorithmSettings& al) {
   if (al.improve != "none" && al.relation != "verified") {
     a["improve"].fail(al.improve + " needs relation verified, got " + al.relation);
   }
+  al.edges = oneOf(a, "edges", paper ? "birrt_eager" : al.edges, {"birrt_eager", "birrt_lazy"});
+  al.tour = oneOf(a, "tour", paper ? "mst" : al.tour, {"mst", "exact_2opt"});
+  al.prune_guards = a.getBool("prune_guards", !paper && al.prune_guards);
+  if (paper && (al.edges != "birrt_eager" || al.tour != "mst" || al.prune_guards)) {
+    a["mode"].fail("paper uses edges birrt_eager, tour mst and no guard pruning");
+  }
   al.reach_dilation = atLeast(a, "reach_dilation", al.reach_dilation, 0);
   if (al.reach_dilation > 8) a["reach_dilation"].fail("must be <= 8");
   al.verify_ik_attempts = atLeast(a, "verify_ik_attempts", al.verify_ik_attempts, 1);
@@ -191,10 +197,27 @@ void readSettings(const YamlNode& root, Scenario& s) {
   }
   if (root.has("algorithm")) {
     const YamlNode a = root["algorithm"];
-    a.allowOnly({"target_points", "lambda", "orientation_aware", "n_guards", "f_max",
-                 "edge_time_limit", "simplification_steps", "max_placements", "edge_max_samples",
-                 "edge_check_step", "mode", "selector", "relation", "improve", "reach_dilation",
-                 "verify_ik_attempts", "prune_redundant", "ilp_time_limit"});
+    a.allowOnly({"target_points",
+                 "lambda",
+                 "orientation_aware",
+                 "n_guards",
+                 "f_max",
+                 "edge_time_limit",
+                 "simplification_steps",
+                 "max_placements",
+                 "edge_max_samples",
+                 "edge_check_step",
+                 "mode",
+                 "selector",
+                 "relation",
+                 "improve",
+                 "edges",
+                 "tour",
+                 "prune_guards",
+                 "reach_dilation",
+                 "verify_ik_attempts",
+                 "prune_redundant",
+                 "ilp_time_limit"});
     auto& al = s.algorithm;
     al.target_points = atLeast(a, "target_points", al.target_points, 1);
     al.lambda = a.getDouble("lambda", al.lambda);

@@ -3,6 +3,7 @@
 #include "placecover/core/error.hpp"
 #include "placecover/core/timer.hpp"
 #include "placecover/coverage/birrt_edge_solver.hpp"
+#include "placecover/coverage/guard_graph.hpp"
 #include "placecover/geometry/surface_sampling.hpp"
 #include "placecover/reachability/map_cache.hpp"
 #include "placecover/reachability/map_file.hpp"
@@ -95,7 +96,17 @@ coverage::CoveragePlanners paperPlanners(const Scenario& s) {
   es.max_samples = s.algorithm.edge_max_samples;
   es.revalidation_step = s.algorithm.edge_check_step;
   planners.edges = std::make_shared<const coverage::BiRrtEdgeSolver>(es);
-  planners.tour = std::make_shared<const coverage::MstTourSolver>();
+  if (s.algorithm.tour == "exact_2opt") {
+    planners.tour = std::make_shared<const coverage::ExactLocalTourSolver>();
+  } else {
+    planners.tour = std::make_shared<const coverage::MstTourSolver>();
+  }
+  if (s.algorithm.edges == "birrt_lazy") {
+    planners.strategy = std::make_shared<const coverage::LazyEdgeStrategy>();
+  } else {
+    planners.strategy = std::make_shared<const coverage::EagerEdgeStrategy>();
+  }
+  planners.prune_guards = s.algorithm.prune_guards;
   return planners;
 }
 
@@ -153,6 +164,9 @@ void applyMode(Scenario& s, const std::string& mode) {
   al.relation = paper ? (al.orientation_aware ? "map_oriented" : "map") : "verified";
   al.prune_redundant = !paper;
   al.improve = paper ? "none" : "ilp";
+  al.edges = paper ? "birrt_eager" : "birrt_lazy";
+  al.tour = paper ? "mst" : "exact_2opt";
+  al.prune_guards = !paper;
 }
 
 }  // namespace placecover::io

@@ -26,7 +26,7 @@ const char* toString(SelectorKind k) {
 
 namespace {
 
-// The ILP's placements, largest verified set first (ties to the lower pose index).
+// The ILP's placements, in greedy order of their verified sets.
 std::vector<int> ilpOrder(VerifiedRelation& rel, std::size_t n_points, double time_limit_s,
                           SelectionReport& report) {
   std::vector<Bitset> sets;
@@ -38,10 +38,24 @@ std::vector<int> ilpOrder(VerifiedRelation& rel, std::size_t n_points, double ti
   report.ilp_placements = static_cast<int>(res.chosen.size());
   report.ilp_lower_bound = res.lower_bound;
   report.ilp_status = toString(res.status);
-  std::vector<int> order = res.chosen;
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return sets[static_cast<std::size_t>(a)].count() > sets[static_cast<std::size_t>(b)].count();
-  });
+  // Greedy order over the chosen sets: most not yet covered points first (ties: lower index).
+  std::vector<int> order;
+  std::vector<int> left = res.chosen;
+  Bitset covered(n_points);
+  while (!left.empty()) {
+    std::size_t best = 0;
+    std::size_t best_gain = 0;
+    for (std::size_t k = 0; k < left.size(); ++k) {
+      const std::size_t gain = sets[static_cast<std::size_t>(left[k])].countAndNot(covered);
+      if (k == 0 || gain > best_gain) {
+        best = k;
+        best_gain = gain;
+      }
+    }
+    order.push_back(left[best]);
+    covered.unite(sets[static_cast<std::size_t>(left[best])]);
+    left.erase(left.begin() + static_cast<std::ptrdiff_t>(best));
+  }
   return order;
 }
 

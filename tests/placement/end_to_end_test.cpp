@@ -21,14 +21,16 @@ struct PlanRun {
   placement::Solution solution;
 };
 
-PlanRun plan(std::uint64_t seed) {
+PlanRun plan(std::uint64_t seed, const std::string& mode = "best") {
   static const bool cache_set = [] {
     const auto dir = std::filesystem::temp_directory_path() / "placecover-test-cache";
     ::setenv("PLACECOVER_CACHE_DIR", dir.c_str(), 0);
     return true;
   }();
   (void)cache_set;
-  PlanRun r{io::prepareScenario(io::loadScenario(kSmall), seed), {}};
+  io::Scenario scenario = io::loadScenario(kSmall);
+  io::applyMode(scenario, mode);
+  PlanRun r{io::prepareScenario(std::move(scenario), seed), {}};
   r.solution = io::runPlanner(r.prepared, io::paperPlanners(r.prepared.scenario));
   return r;
 }
@@ -42,8 +44,10 @@ TEST(EndToEnd, SmallScenarioCoversPointsWithFewPlacements) {
   EXPECT_LE(sol.partials.size(), 4U);  // at most one per candidate pose
 }
 
-TEST(EndToEnd, SolutionPassesAnIndependentRecheck) {
-  const PlanRun r = plan(3);
+class EndToEndModes : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EndToEndModes, SolutionPassesAnIndependentRecheck) {
+  const PlanRun r = plan(3, GetParam());
   const auto& p = r.prepared;
   const auto& model = p.validator->robot();
   constraints::ValidatorData vd(*p.validator);
@@ -81,6 +85,20 @@ TEST(EndToEnd, SolutionPassesAnIndependentRecheck) {
   EXPECT_EQ(doc["metrics"]["covered_points"].template get<std::size_t>(), n);
   EXPECT_EQ(doc["metrics"]["partial_solutions"].template get<std::size_t>(),
             r.solution.partials.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(PaperAndBest, EndToEndModes, ::testing::Values("paper", "best"));
+
+TEST(EndToEnd, BestModeCoversMoreWithNoMorePlacementsAndLessPathPerPoint) {
+  const PlanRun paper = plan(3, "paper");
+  const PlanRun best = plan(3, "best");
+  EXPECT_GE(best.solution.covered.size(), paper.solution.covered.size());
+  EXPECT_LE(best.solution.partials.size(), paper.solution.partials.size());
+  EXPECT_LT(best.solution.pathLength() / static_cast<double>(best.solution.covered.size()),
+            paper.solution.pathLength() / static_cast<double>(paper.solution.covered.size()));
+  for (const auto& part : best.solution.partials) {
+    EXPECT_LE(part.plan.edges_planned, part.plan.edges_all_pairs);
+  }
 }
 
 std::string fingerprint(const PlanRun& r) {

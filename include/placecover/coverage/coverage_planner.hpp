@@ -25,17 +25,29 @@ class EdgeSolver {
                            const Eigen::VectorXd& to, std::uint64_t seed) const = 0;
 };
 
+class EdgeStrategy;
+
 /// The swappable pieces of Algorithm 3.
 struct CoveragePlanners {
   std::shared_ptr<const GuardSampler> guards;
   std::shared_ptr<const EdgeSolver> edges;
   std::shared_ptr<const TourSolver> tour;
+  /// Which edges get planned (null: EagerEdgeStrategy, every pair as in the paper).
+  std::shared_ptr<const EdgeStrategy> strategy;
+  /// Drop guards whose covered points the other guards cover, before any edge is planned.
+  bool prune_guards = false;
 };
 
-/// Algorithm 3: select guards for @p targets, connect every pair of {transport, guards} with the
-/// edge solver (in parallel, per-edge seeds), drop guards not connected to the transport
-/// configuration, order them with the tour solver over the graph's metric closure, and
-/// concatenate the edge paths into one trajectory transport -> ... -> transport.
+/// Greedy set-cover pruning of @p guards (Englot and Hover's redundant roadmaps): repeatedly
+/// drops the guard covering the fewest points (ties: the later one) whose points all other kept
+/// guards cover; the union of covered points is unchanged. Order of the rest kept.
+std::vector<Guard> pruneGuards(std::vector<Guard> guards);
+
+/// Algorithm 3: select guards for @p targets (optionally pruned), let the edge strategy connect
+/// {transport, guards} with the edge solver (eager: every pair, in parallel, per-edge seeds;
+/// lazy: only the edges a tour needs) and order them with the tour solver; guards it cannot
+/// connect to the transport configuration drop out; the edge paths are concatenated into one
+/// trajectory transport -> ... -> transport.
 CoveragePlan planCoverage(const PlacementContext& ctx, const std::vector<int>& targets,
                           const CoveragePlanners& planners);
 

@@ -65,6 +65,8 @@ struct CoveragePlan {
   std::vector<int> covered;  ///< union of the connected guards' covered ids, ascending
   int edges_planned = 0;
   int edges_solved = 0;
+  int edges_all_pairs = 0;  ///< n (n + 1) / 2 for n guards (with the transport configuration)
+  int guards_pruned = 0;    ///< redundant guards dropped before edge planning
   double guard_seconds = 0.0;
   double trajectory_seconds = 0.0;
   double tsp_seconds = 0.0;

@@ -24,6 +24,31 @@ class MstTourSolver : public TourSolver {
   std::vector<int> solve(const Eigen::MatrixXd& cost, int start) const override;
 };
 
+/// Settings of ExactLocalTourSolver.
+struct ExactLocalTourSettings {
+  int max_exact_nodes = 13;  ///< Held-Karp up to this many nodes (O(2^n n^2)), local search above
+  int max_passes = 50;       ///< improvement passes of the local search (each tries every move)
+};
+
+/// Exact tours on small graphs (Held-Karp dynamic programme, ties to the lexicographically
+/// smallest choice), and above that the better of two local searches (2-opt + Or-opt moves of
+/// segments of 1-3 nodes, first improvement, until no move improves) started from the
+/// nearest-neighbour tour and from the MST preorder walk, so it is never worse than
+/// MstTourSolver. Costs may be asymmetric and +infinity (a missing edge).
+class ExactLocalTourSolver : public TourSolver {
+ public:
+  explicit ExactLocalTourSolver(ExactLocalTourSettings settings = {}) : settings_(settings) {}
+  std::vector<int> solve(const Eigen::MatrixXd& cost, int start) const override;
+
+ private:
+  ExactLocalTourSettings settings_;
+};
+
+/// Improves the closed tour @p order (starting at its first node, which stays first) under
+/// @p cost with 2-opt and Or-opt moves until none improves or @p max_passes passes ran.
+/// Never returns a costlier tour.
+std::vector<int> improveTour(const Eigen::MatrixXd& cost, std::vector<int> order, int max_passes);
+
 /// Length of the closed tour @p order under @p cost.
 double tourCost(const Eigen::MatrixXd& cost, const std::vector<int>& order);
 

@@ -40,6 +40,9 @@ struct AlgorithmSettings {
   std::string selector = "lazy";      ///< greedy | lazy | ilp (mode paper: greedy)
   std::string relation = "verified";  ///< map | map_oriented | verified (mode paper: map*)
   std::string improve = "ilp";        ///< none | ilp: set-cover step after the greedy (verified)
+  std::string edges = "birrt_lazy";   ///< birrt_eager (every pair, paper) | birrt_lazy
+  std::string tour = "exact_2opt";    ///< mst (paper) | exact_2opt
+  bool prune_guards = true;           ///< drop redundant guards before edges (mode best)
   int reach_dilation = 1;             ///< voxels added to the map's reach bound (verified)
   int verify_ik_attempts = 4;         ///< IK attempts per verified pair
   bool prune_redundant = true;        ///< drop redundant partial solutions (mode best)

@@ -42,8 +42,9 @@ PreparedScenario prepareScenario(Scenario scenario, std::uint64_t seed,
 /// collision model, validator, candidate poses and map are shared with @p prepared.
 PreparedScenario reseedScenario(const PreparedScenario& prepared, std::uint64_t seed);
 
-/// The paper-faithful planner pieces with the scenario's settings: Algorithm 4 guard sampler,
-/// BiRRT (OMPL RRTConnect) edges with shortening, MST-preorder tour.
+/// The planner pieces with the scenario's settings: Algorithm 4 guard sampler (optionally pruned),
+/// BiRRT (OMPL RRTConnect) edges with shortening planned eagerly or lazily, MST-preorder or
+/// exact / 2-opt tour.
 coverage::CoveragePlanners paperPlanners(const Scenario& scenario);
 
 /// Settings of Algorithm 1 from the scenario.
