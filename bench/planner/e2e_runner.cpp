@@ -1,6 +1,8 @@
 // End-to-end benchmark runner: plans the bundled paper scenarios a few times and prints the
 // per-phase times (the reachability map comes from the cache; its build time is printed once).
-// Usage: bench_e2e [RUNS] [SCENARIO.yaml ...]   (default: 3 runs of both paper scenarios)
+// Usage: bench_e2e [RUNS] [SCENARIO.yaml ...]   (default: 3 runs of both paper scenarios; the
+// scale scenarios are bench/scale/conveyor_{2x,4x}.yaml). PLACECOVER_MODE=paper|best overrides
+// the scenarios' algorithm.mode.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -19,7 +21,8 @@ int main(int argc, char** argv) {
   }
   try {
     for (const auto& file : files) {
-      const io::Scenario scenario = io::loadScenario(file);
+      io::Scenario scenario = io::loadScenario(file);
+      if (const char* mode = std::getenv("PLACECOVER_MODE")) io::applyMode(scenario, mode);
       const auto planners = io::paperPlanners(scenario);
       std::vector<io::RunMetrics> metrics;
       const auto base = io::prepareScenario(scenario, scenario.seed);
@@ -32,10 +35,10 @@ int main(int argc, char** argv) {
       }
       const auto summary = io::summaryToJson(scenario, metrics, "");
       std::printf("%s, %d runs (mean +- std):\n", scenario.name.c_str(), runs);
-      for (const char* key :
-           {"runtime_total_s", "runtime_reachability_s", "runtime_guard_sampling_s",
-            "runtime_trajectory_planning_s", "runtime_tsp_s", "partial_solutions", "guards",
-            "path_length_m", "coverage"}) {
+      for (const char* key : {"runtime_total_s", "runtime_reachability_s", "runtime_verification_s",
+                              "runtime_guard_sampling_s", "runtime_trajectory_planning_s",
+                              "runtime_tsp_s", "partial_solutions", "guards", "path_length_m",
+                              "coverage", "edges_planned", "edges_all_pairs", "pairs_checked"}) {
         std::printf("  %-30s %10.4f +- %.4f\n", key, summary["metrics"][key]["mean"].get<double>(),
                     summary["metrics"][key]["std"].get<double>());
       }

@@ -30,6 +30,11 @@ RunMetrics runMetrics(const placement::Solution& sol, std::uint64_t seed, double
   m.runtime_trajectory_planning_s = sol.trajectory_planning_s;
   m.runtime_tsp_s = sol.tsp_s;
   m.runtime_verification_s = sol.selection.verification_s;
+  m.pairs_checked = static_cast<double>(sol.selection.pairs_checked);
+  for (const auto& part : sol.partials) {
+    m.edges_planned += part.plan.edges_planned;
+    m.edges_all_pairs += part.plan.edges_all_pairs;
+  }
   m.placements_at_coverage = m.partial_solutions;
   for (std::size_t k = 0; k < m.coverage_after.size(); ++k) {
     if (m.coverage_after[k] >= coverage_target - 1e-12) {
@@ -66,7 +71,10 @@ const std::vector<std::pair<std::string, double RunMetrics::*>>& metricFields() 
       {"runtime_trajectory_planning_s", &RunMetrics::runtime_trajectory_planning_s},
       {"runtime_tsp_s", &RunMetrics::runtime_tsp_s},
       {"runtime_verification_s", &RunMetrics::runtime_verification_s},
-      {"placements_at_coverage", &RunMetrics::placements_at_coverage}};
+      {"placements_at_coverage", &RunMetrics::placements_at_coverage},
+      {"edges_planned", &RunMetrics::edges_planned},
+      {"edges_all_pairs", &RunMetrics::edges_all_pairs},
+      {"pairs_checked", &RunMetrics::pairs_checked}};
   return fields;
 }
 

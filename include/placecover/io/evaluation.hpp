@@ -31,6 +31,9 @@ struct RunMetrics {
   /// Partial solutions until the coverage reached the evaluation's coverage target (e.g. the
   /// paper's 96.7 %); the run's count when it never did.
   double placements_at_coverage = 0;
+  double edges_planned = 0;      ///< BiRRT edges planned, all partial solutions
+  double edges_all_pairs = 0;    ///< edges an all-pairs guard graph would plan
+  double pairs_checked = 0;      ///< verified pose x point pairs (mode best)
   bool has_bound = false;        ///< the fields below are set (evaluate --bound)
   double bound_placements = 0;   ///< fewest placements found by CBC for every coverable point
   double bound_lower = 0;        ///< CBC's lower bound for that (== bound_placements if optimal)
