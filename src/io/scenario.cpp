@@ -170,6 +170,11 @@ void readStrategy(const YamlNode& a, AlgorithmSettings& al) {
   }
   al.edges = oneOf(a, "edges", paper ? "birrt_eager" : al.edges, {"birrt_eager", "birrt_lazy"});
   al.tour = oneOf(a, "tour", paper ? "mst" : al.tour, {"mst", "exact_2opt"});
+  al.shortcut_cost =
+      oneOf(a, "shortcut_cost", paper ? "joint" : al.shortcut_cost, {"joint", "tool"});
+  if (paper && al.shortcut_cost != "joint") {
+    a["shortcut_cost"].fail("mode paper shortcuts by joint-space length (joint)");
+  }
   al.prune_guards = a.getBool("prune_guards", !paper && al.prune_guards);
   if (paper && (al.edges != "birrt_eager" || al.tour != "mst" || al.prune_guards)) {
     a["mode"].fail("paper uses edges birrt_eager, tour mst and no guard pruning");
@@ -213,6 +218,7 @@ void readSettings(const YamlNode& root, Scenario& s) {
                  "improve",
                  "edges",
                  "tour",
+                 "shortcut_cost",
                  "prune_guards",
                  "reach_dilation",
                  "verify_ik_attempts",

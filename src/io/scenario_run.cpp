@@ -95,6 +95,7 @@ coverage::CoveragePlanners paperPlanners(const Scenario& s) {
   es.simplification_steps = s.algorithm.simplification_steps;
   es.max_samples = s.algorithm.edge_max_samples;
   es.revalidation_step = s.algorithm.edge_check_step;
+  es.shortcut_tool_cost = s.algorithm.shortcut_cost == "tool";
   planners.edges = std::make_shared<const coverage::BiRrtEdgeSolver>(es);
   if (s.algorithm.tour == "exact_2opt") {
     planners.tour = std::make_shared<const coverage::ExactLocalTourSolver>();
@@ -166,6 +167,7 @@ void applyMode(Scenario& s, const std::string& mode) {
   al.improve = paper ? "none" : "ilp";
   al.edges = paper ? "birrt_eager" : "birrt_lazy";
   al.tour = paper ? "mst" : "exact_2opt";
+  al.shortcut_cost = paper ? "joint" : "tool";
   al.prune_guards = !paper;
 }
 

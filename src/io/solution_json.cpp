@@ -40,6 +40,7 @@ nlohmann::json configToJson(const Scenario& s) {
             {"improve", a.improve},
             {"edges", a.edges},
             {"tour", a.tour},
+            {"shortcut_cost", a.shortcut_cost},
             {"prune_guards", a.prune_guards},
             {"target_points", a.target_points},
             {"lambda", a.lambda},
@@ -107,6 +108,7 @@ nlohmann::json solutionToJson(const PreparedScenario& p, const placement::Soluti
                                           {"status", sel.ilp_status}};
   }
   doc["metrics"]["runtime_s"]["verification"] = sel.verification_s;
+  doc["metrics"]["runtime_s"]["selection"] = sel.selection_s;
   doc["joint_names"] = model.planningJointNames();
   doc["transport"] = vec(model.transport());
   nlohmann::json parts = nlohmann::json::array();

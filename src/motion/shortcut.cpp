@@ -4,6 +4,7 @@
 #include <string>
 
 #include "placecover/core/error.hpp"
+#include "placecover/robot/kinematics.hpp"
 
 namespace placecover::motion {
 namespace {
@@ -17,6 +18,9 @@ void checkSettings(const ShortcutSettings& s, double step) {
   }
   if (!(s.snap >= 0.0)) {
     throw InvalidArgument("shortcutPath: expected snap >= 0, got " + std::to_string(s.snap));
+  }
+  if (s.cost != ShortcutCost::kJoint && s.cost != ShortcutCost::kTool) {
+    throw InvalidArgument("shortcutPath: unknown cost " + std::to_string(static_cast<int>(s.cost)));
   }
 }
 
@@ -38,6 +42,45 @@ class Shortcutter {
     return validateSegment(validator_, data_, a, b, X_WB_, step_, scratch_);
   }
 
+  // Tool origin (base frame) at q.
+  Eigen::Vector3d toolOrigin(const Eigen::VectorXd& q) {
+    robot::toolForwardKinematics(validator_.robot(), data_.robot, q);
+    return data_.robot.X_BT.translation();
+  }
+
+  // Tool path length of the segment a -> b at the samples of validateSegment / toolPathLength:
+  // a, a + (s / k)(b - a) for s = 1..k-1, b.
+  double segmentToolLength(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    const int k = segmentSteps(a, b, step_);
+    scratch_.resize(a.size());
+    Eigen::Vector3d prev = toolOrigin(a);
+    double length = 0.0;
+    for (int s = 1; s < k; ++s) {
+      const double t = static_cast<double>(s) / static_cast<double>(k);
+      scratch_.noalias() = a + t * (b - a);
+      const Eigen::Vector3d p = toolOrigin(scratch_);
+      length += (p - prev).norm();
+      prev = p;
+    }
+    length += (toolOrigin(b) - prev).norm();
+    return length;
+  }
+
+  // Tool length of every segment of the current path (tool_[i]: path_[i] -> path_[i + 1]).
+  void updateToolLengths() {
+    tool_.resize(path_.size() - 1);
+    for (std::size_t i = 0; i + 1 < path_.size(); ++i) {
+      tool_[i] = segmentToolLength(path_[i], path_[i + 1]);
+    }
+  }
+
+  // Cached tool length of the sub-path path_[from] -> path_[to].
+  double cachedToolLength(std::size_t from, std::size_t to) const {
+    double length = 0.0;
+    for (std::size_t i = from; i < to; ++i) length += tool_[i];
+    return length;
+  }
+
   int vertexPass() {
     int removed = 0;
     for (std::size_t i = 0; i + 2 < path_.size(); ++i) {
@@ -48,6 +91,26 @@ class Shortcutter {
           removed += static_cast<int>(j - i - 1);
           break;
         }
+      }
+    }
+    return removed;
+  }
+
+  // Vertex pass by tool length: from waypoint i, the farthest j whose direct segment is valid
+  // and tool-shorter than path_[i..j] by min_gain (at most O(n^2) new segments evaluated).
+  int toolVertexPass(double min_gain) {
+    updateToolLengths();
+    int removed = 0;
+    for (std::size_t i = 0; i + 2 < path_.size(); ++i) {
+      for (std::size_t j = path_.size() - 1; j >= i + 2; --j) {
+        const double direct = segmentToolLength(path_[i], path_[j]);
+        if (cachedToolLength(i, j) - direct < min_gain) continue;
+        if (!segmentValid(path_[i], path_[j])) continue;
+        path_.erase(path_.begin() + static_cast<long>(i + 1), path_.begin() + static_cast<long>(j));
+        tool_.erase(tool_.begin() + static_cast<long>(i + 1), tool_.begin() + static_cast<long>(j));
+        tool_[i] = direct;
+        removed += static_cast<int>(j - i - 1);
+        break;
       }
     }
     return removed;
@@ -107,6 +170,39 @@ class Shortcutter {
     return true;
   }
 
+  // tryJoin by tool length: the new piece path_[left] (-> qa) -> qb (-> path_[right]) must be
+  // tool-shorter than path_[left..right] by min_gain. Only the new segments are evaluated; the
+  // replaced ones come from the cache (updateToolLengths), which is updated on success.
+  bool tryJoinTool(const PathPoint& a, const PathPoint& b, double min_gain) {
+    const Eigen::VectorXd& qa = a.vertex >= 0 ? path_[static_cast<std::size_t>(a.vertex)] : a.q;
+    const Eigen::VectorXd& qb = b.vertex >= 0 ? path_[static_cast<std::size_t>(b.vertex)] : b.q;
+    const int left = a.vertex >= 0 ? a.vertex : a.segment;       // kept waypoint before qa
+    const int right = b.vertex >= 0 ? b.vertex : b.segment + 1;  // kept waypoint after qb
+    // At least one waypoint strictly between qa and qb, else the piece only gets resampled.
+    if (right - left < 2) return false;
+    const auto l = static_cast<std::size_t>(left);
+    const auto r = static_cast<std::size_t>(right);
+    double pieces[3];
+    int count = 0;
+    if (a.vertex < 0) pieces[count++] = segmentToolLength(path_[l], qa);
+    pieces[count++] = segmentToolLength(qa, qb);
+    if (b.vertex < 0) pieces[count++] = segmentToolLength(qb, path_[r]);
+    double replacement = 0.0;
+    for (int i = 0; i < count; ++i) replacement += pieces[i];
+    if (cachedToolLength(l, r) - replacement < min_gain) return false;
+    if (!segmentValid(qa, qb)) return false;
+    if (a.vertex < 0 && !segmentValid(path_[l], qa)) return false;
+    if (b.vertex < 0 && !segmentValid(qb, path_[r])) return false;
+    JointPath middle;
+    if (a.vertex < 0) middle.push_back(qa);
+    if (b.vertex < 0) middle.push_back(qb);
+    path_.erase(path_.begin() + left + 1, path_.begin() + right);
+    path_.insert(path_.begin() + left + 1, middle.begin(), middle.end());
+    tool_.erase(tool_.begin() + left, tool_.begin() + right);
+    tool_.insert(tool_.begin() + left, pieces, pieces + count);
+    return true;
+  }
+
  private:
   const constraints::StateValidator& validator_;
   constraints::ValidatorData& data_;
@@ -116,6 +212,7 @@ class Shortcutter {
   double snap_;
   Eigen::VectorXd scratch_;
   std::vector<double> cum_;
+  std::vector<double> tool_;  // kTool: tool length of each segment of path_
 };
 
 }  // namespace
@@ -135,7 +232,12 @@ ShortcutStats shortcutPath(const constraints::StateValidator& validator,
   }
   if (path.size() < 3) return stats;
   Shortcutter sc(validator, data, path, X_WB, step, settings.snap);
-  if (settings.reduce_vertices) stats.removed_by_vertex_pass = sc.vertexPass();
+  const bool tool = settings.cost == ShortcutCost::kTool;
+  if (settings.reduce_vertices) {
+    stats.removed_by_vertex_pass = tool ? sc.toolVertexPass(settings.min_gain) : sc.vertexPass();
+  } else if (tool) {
+    sc.updateToolLengths();
+  }
   PathPoint a, b;
   int failures = 0;
   for (int attempt = 0; attempt < settings.max_attempts && path.size() >= 3; ++attempt) {
@@ -147,7 +249,9 @@ ShortcutStats shortcutPath(const constraints::StateValidator& validator,
     if (u1 < u0) std::swap(u0, u1);
     sc.locate(u0, a);
     sc.locate(u1, b);
-    if (sc.tryJoin(a, b, settings.min_gain)) {
+    const bool joined =
+        tool ? sc.tryJoinTool(a, b, settings.min_gain) : sc.tryJoin(a, b, settings.min_gain);
+    if (joined) {
       ++stats.accepted;
       failures = 0;
     } else {

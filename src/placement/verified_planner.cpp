@@ -107,7 +107,9 @@ Solution planVerified(const CombinedProblem& problem, const CombinedSettings& se
   }
   Bitset remaining(T.size());
   remaining.setAll();
+  Stopwatch select_time;
   const std::vector<int> queue = selectPlacements(rel, T.size(), verified, sol.selection);
+  sol.selection.selection_s = select_time.seconds();
   LazyGreedy lazy(rel, remaining);  // patches points that planning did not cover
   for (int g : queue) lazy.exclude(g);
   std::size_t next_queued = 0;

@@ -17,6 +17,9 @@ struct BiRrtEdgeSettings {
   /// (0: time limit only).
   std::uint64_t max_samples = 20000;
   double revalidation_step = 0.01;  ///< rad (or m): largest joint change between checked states
+  /// Shortcuts must shorten the tool path (motion::ShortcutCost::kTool, the length the tour
+  /// uses) instead of the joint-space path (kJoint, the paper's).
+  bool shortcut_tool_cost = false;
 };
 
 /// EdgeSolver over motion::EdgePlanner, one planner per thread (created on first use).

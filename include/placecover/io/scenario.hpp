@@ -47,6 +47,9 @@ struct AlgorithmSettings {
   int verify_ik_attempts = 4;         ///< IK attempts per verified pair
   bool prune_redundant = true;        ///< drop redundant partial solutions (mode best)
   double ilp_time_limit = 10.0;       ///< s, CBC limit of selector ilp
+  /// joint (paper) | tool (best): edge shortcuts must shorten the joint-space path or the tool
+  /// path (the length the tour uses).
+  std::string shortcut_cost = "tool";
 };
 
 /// How to obtain the reachability map.

@@ -2,8 +2,9 @@
 /// @file
 /// Probabilistic path shortening (shortcutting) of joint-space paths with the one validity
 /// check. Every segment it creates is checked with validateSegment() at the given step, i.e.
-/// exactly as validatePath() samples it, so a shortened path of a valid path is valid. Draws
-/// only from the given placecover::Rng: deterministic for a given stream.
+/// exactly as validatePath() samples it, so a shortened path of a valid path is valid. Changes
+/// are accepted by joint-space length or by tool path length (ShortcutCost). Draws only from
+/// the given placecover::Rng: deterministic for a given stream.
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -14,6 +15,16 @@
 
 namespace placecover::motion {
 
+/// The length a shortcut must reduce.
+enum class ShortcutCost {
+  /// Euclidean joint-space length (jointPathLength, rad or m).
+  kJoint,
+  /// Tool path length (toolPathLength: tool origin in the base frame, m), measured at the same
+  /// dense samples as validateSegment() at the given step, i.e. as toolPathLength() reports it
+  /// afterwards. Costs tool FK at every sample of every candidate segment.
+  kTool,
+};
+
 /// Effort and acceptance of shortcutPath (plain data).
 struct ShortcutSettings {
   /// First run a greedy vertex pass: from each waypoint, connect straight to the farthest later
@@ -23,7 +34,15 @@ struct ShortcutSettings {
   int max_attempts = 50;
   /// Stop after this many consecutive failed attempts (0 = never stop early).
   int max_failures = 30;
-  /// Joint-space length (rad or m) an accepted shortcut must save; > 0.
+  /// What an accepted change must shorten. kJoint: the vertex pass takes the farthest valid
+  /// waypoint, random shortcuts must save min_gain of joint-space length. kTool: the vertex
+  /// pass takes the farthest valid waypoint whose direct segment is tool-shorter than the
+  /// waypoints it replaces by min_gain, and random shortcuts must make the replaced piece
+  /// tool-shorter by min_gain (the joint-space length may grow). Random points are drawn by
+  /// joint arc length with either cost.
+  ShortcutCost cost = ShortcutCost::kJoint;
+  /// Length an accepted shortcut must save (joint space, rad or m, with kJoint; tool path, m,
+  /// with kTool); > 0.
   double min_gain = 1e-6;
   /// A random point closer than this (joint distance along the path, rad or m) to a waypoint
   /// is moved onto it, avoiding tiny segments; >= 0.
@@ -37,9 +56,12 @@ struct ShortcutStats {
   int accepted = 0;                ///< random attempts that shortened the path
 };
 
-/// Shortens @p path in place (ends kept bit-exact; never longer in joint space). Segments are
-/// checked with validateSegment(validator, data, ..., X_WB, step). Waypoints are assumed valid.
-/// @throws InvalidArgument for step <= 0, min_gain <= 0, snap < 0 or wrong waypoint sizes
+/// Shortens @p path in place (ends kept bit-exact; never longer in joint space with
+/// ShortcutCost::kJoint, never longer in toolPathLength(model, ..., step) with kTool). Segments
+/// are checked with validateSegment(validator, data, ..., X_WB, step). Waypoints are assumed
+/// valid. With kTool, tool FK runs on data.robot.
+/// @throws InvalidArgument for step <= 0, min_gain <= 0, snap < 0, an unknown cost or wrong
+/// waypoint sizes
 ShortcutStats shortcutPath(const constraints::StateValidator& validator,
                            constraints::ValidatorData& data, JointPath& path,
                            const Eigen::Isometry3d& X_WB, double step,

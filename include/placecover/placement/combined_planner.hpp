@@ -66,6 +66,8 @@ struct SelectionReport {
   std::size_t poses_touched = 0;    ///< poses with at least one checked pair
   int greedy_placements = -1;       ///< size of the greedy cover of the verified relation
   std::string improve = "none";     ///< none | ilp
+  double selection_s = 0.0;        ///< wall time of choosing the placements (s, incl. the
+                                   ///< verification it triggered and CBC)
   double verification_s = 0.0;      ///< wall time of the pair checks (s)
   int pruned_placements = 0;        ///< redundant partial solutions dropped after planning
   int ilp_placements = -1;          ///< placements of the ILP cover (selector ilp; -1: not run)
