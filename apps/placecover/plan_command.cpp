@@ -57,9 +57,7 @@ void printSummary(const io::PreparedScenario& p, const placement::Solution& sol)
         sel.pruned_placements);
   }
   if (sol.covered.empty()) {
-    std::printf(
-        "no target point is reachable from any candidate placement: check the "
-        "placements, the robot's reach and the task's standoff/tolerance\n");
+    std::printf("no target point covered: %s\n", io::noCoverageReason(p, sol).c_str());
   }
 }
 }  // namespace

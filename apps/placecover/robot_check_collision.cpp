@@ -1,6 +1,7 @@
 #include "robot_check_collision.hpp"
 
 #include <cstdio>
+#include <string>
 
 #include "placecover/collision/collision.hpp"
 #include "placecover/constraints/stability.hpp"
@@ -13,11 +14,18 @@ void printTransportCollision(const std::shared_ptr<const robot::RobotModel>& mod
   collision::CollisionReport report;
   const bool hit = collision::selfCollision(cm, cd, data, &report);
   const auto& info = cm.acmInfo();
-  std::printf("self-collision at transport: %s (%zu link pairs checked; ACM %s, %d samples)\n",
+  const std::string acm = model->acmMode() == robot::AcmMode::kConservative
+                              ? std::string("conservative, not sampled")
+                              : std::string(info.from_cache ? "from cache" : "sampled") + ", " +
+                                    std::to_string(info.samples) + " samples";
+  std::printf("self-collision at transport: %s (%zu link pairs checked; ACM %s)\n",
               hit ? ("COLLIDING " + report.first + " / " + report.second).c_str() : "free",
-              cm.checkedLinkPairs().size(), info.from_cache ? "from cache" : "sampled",
-              info.samples);
-  if (!model->supportPolygon().empty()) {
+              cm.checkedLinkPairs().size(), acm.c_str());
+  if (!model->supportPolygon().empty() && model->totalMass() <= 0.0) {
+    std::printf(
+        "stability at transport: not checked (the robot has no mass: no <inertial> in the "
+        "URDF)\n");
+  } else if (!model->supportPolygon().empty()) {
     const Eigen::Vector3d com = robot::centerOfMass(*model, data);
     std::printf(
         "stability at transport: COM %.3f m inside the support polygon (margin %.3f m): "

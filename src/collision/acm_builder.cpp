@@ -1,6 +1,7 @@
 // Builds the allowed-collision matrix: adjacent and fixed-rigid pairs, SRDF and user pairs, static
 // pairs (no planning joint in between), the optional "default" pairs, then the sampled
-// never/always pairs (cached on disk). The first reason found for a pair is kept.
+// never/always pairs (cached on disk; skipped for a robot with AcmMode::kConservative). The first
+// reason found for a pair is kept.
 #include <string>
 #include <vector>
 
@@ -188,6 +189,8 @@ std::vector<AllowedPair> samplePairs(const robot::RobotModel& model,
 
 void allowSampled(const robot::RobotModel& model, const CollisionSettings& settings,
                   CollisionModel::Robot& geom, CollisionData::Impl& data, robot::RobotData& rd) {
+  // Conservative mode checks every pair the structure and the SRDF do not rule out.
+  if (model.acmMode() == robot::AcmMode::kConservative) return;
   const LinkPairs candidates = checkedPairs(geom);
   if (settings.acm_samples <= 0 || candidates.empty() || model.numPlanning() == 0) return;
   AcmInfo& info = geom.acm_info;

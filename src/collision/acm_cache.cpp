@@ -16,7 +16,8 @@ namespace placecover::collision {
 namespace {
 
 constexpr const char* kMagic = "placecover-acm";
-constexpr int kVersion = 1;
+// 2: link names are escaped (white space, '%' and control characters as %XX).
+constexpr int kVersion = 2;
 
 std::string hex(std::uint64_t v) {
   char buf[17];
@@ -32,6 +33,48 @@ std::string sanitize(const std::string& name) {
     out += ok ? c : '_';
   }
   return out.empty() ? "robot" : out;
+}
+
+// A link name as one white-space-free word: bytes <= ' ', '%' and DEL become %XX.
+std::string escapeName(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u <= 0x20 || u == 0x7f || c == '%') {
+      constexpr const char* kHex = "0123456789ABCDEF";
+      out += '%';
+      out += kHex[u >> 4U];
+      out += kHex[u & 0xfU];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+int hexDigit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  return -1;
+}
+
+// The inverse of escapeName; std::nullopt for a malformed escape.
+std::optional<std::string> unescapeName(const std::string& word) {
+  std::string out;
+  for (std::size_t i = 0; i < word.size(); ++i) {
+    if (word[i] != '%') {
+      out += word[i];
+      continue;
+    }
+    if (i + 2 >= word.size()) return std::nullopt;
+    const int hi = hexDigit(word[i + 1]);
+    const int lo = hexDigit(word[i + 2]);
+    if (hi < 0 || lo < 0) return std::nullopt;
+    out += static_cast<char>(hi * 16 + lo);
+    i += 2;
+  }
+  return out;
 }
 
 std::optional<AllowReason> parseReason(const std::string& s) {
@@ -60,7 +103,8 @@ std::string parse(std::istream& in, std::uint64_t key, const robot::RobotModel& 
     std::string a, b, reason;
     if (word != "pair" || !(in >> a >> b >> reason)) return "bad line '" + word + "'";
     const auto r = parseReason(reason);
-    int ia = model.linkIndex(a), ib = model.linkIndex(b);
+    const auto name_a = unescapeName(a), name_b = unescapeName(b);
+    int ia = name_a ? model.linkIndex(*name_a) : -1, ib = name_b ? model.linkIndex(*name_b) : -1;
     if (!r || ia < 0 || ib < 0) {
       std::string msg = "bad pair '";
       msg += a;
@@ -129,23 +173,12 @@ std::optional<std::vector<AllowedPair>> readAcmCache(
 void writeAcmCache(const std::filesystem::path& file, std::uint64_t key,
                    const robot::RobotModel& model, int samples,
                    const std::vector<AllowedPair>& pairs) {
-  for (const AllowedPair& p : pairs) {
-    for (int l : {p.link_a, p.link_b}) {
-      const std::string& name = model.links()[static_cast<std::size_t>(l)].name;
-      if (std::any_of(name.begin(), name.end(),
-                      [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; })) {
-        log::warn(file.string() + ": ACM cache not written (link name '" + name +
-                  "' has white space)");
-        return;
-      }
-    }
-  }
   std::ostringstream out;
   out << kMagic << ' ' << kVersion << "\nkey " << hex(key) << "\nsamples " << samples << '\n';
   for (const AllowedPair& p : pairs) {
-    out << "pair " << model.links()[static_cast<std::size_t>(p.link_a)].name << ' '
-        << model.links()[static_cast<std::size_t>(p.link_b)].name << ' ' << toString(p.reason)
-        << '\n';
+    out << "pair " << escapeName(model.links()[static_cast<std::size_t>(p.link_a)].name) << ' '
+        << escapeName(model.links()[static_cast<std::size_t>(p.link_b)].name) << ' '
+        << toString(p.reason) << '\n';
   }
   out << "end " << pairs.size() << '\n';
   try {

@@ -58,7 +58,9 @@ StateValidator::StateValidator(std::shared_ptr<const robot::RobotModel> robot,
     }
     direction_B_ = o.direction_B.normalized();
   }
-  check_stability_ = settings_.check_stability && !robot_->supportPolygon().empty();
+  // A massless robot (no URDF inertials) has no centre of mass to check.
+  check_stability_ = settings_.check_stability && !robot_->supportPolygon().empty() &&
+                     robot_->totalMass() > 0.0;
 }
 
 bool StateValidator::withinLimits(const Eigen::VectorXd& q, Eigen::VectorXd& q_full) const {

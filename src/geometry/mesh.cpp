@@ -1,9 +1,11 @@
 #include "placecover/geometry/mesh.hpp"
 
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <utility>
 
 #include "placecover/core/error.hpp"
 
@@ -67,7 +69,12 @@ TriangleMesh loadMesh(const std::filesystem::path& path, const Eigen::Vector3d& 
     throw ParseError(path.string(), "mesh file not found");
   }
   Assimp::Importer importer;
-  // Collada files carry <unit> and <up_axis>; assimp applies them to the root transform.
+  // Mesh data is meant in the frame it was authored in (a URDF link frame, a scenario part), as
+  // MoveIt's geometric_shapes and RViz read it. assimp would turn every Collada scene into its own
+  // y-up convention by rotating the root node (Z_UP: a plane at z = 0.5 would end at y = 0.5);
+  // ignoring <up_axis> keeps the authored basis. The root node still carries the
+  // <unit meter="..."> scale, so the vertices come out in metres.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene =
       importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                            aiProcess_SortByPType | aiProcess_DropNormals);
@@ -78,6 +85,11 @@ TriangleMesh loadMesh(const std::filesystem::path& path, const Eigen::Vector3d& 
   collectNode(scene, scene->mRootNode, aiMatrix4x4(), mesh);
   if (mesh.empty()) throw ParseError(path.string(), "mesh holds no triangle");
   for (auto& v : mesh.vertices) v = v.cwiseProduct(scale);
+  // A mirroring scale (negative determinant) turns counter-clockwise triangles clockwise: flip
+  // them back so the right-hand normals still point out of the surface.
+  if (scale.prod() < 0.0) {
+    for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+  }
   return mesh;
 }
 

@@ -25,6 +25,10 @@ std::uint64_t relationKey(const PreparedScenario& p, const placement::VerifySett
   Hasher h;
   h.str("placecover-verified-relation-1");
   h.value(p.scenario.robot->hash());
+  for (const auto& pair : p.collision->acm().pairs()) {  // robot config `acm` changes them
+    h.value(pair.link_a);
+    h.value(pair.link_b);
+  }
   for (const auto& e : p.scenario.environment) {
     for (const auto& v : e.mesh.vertices) hashVec(h, v);
     for (const auto& t : e.mesh.triangles) h.bytes(t.data(), sizeof(int) * 3);

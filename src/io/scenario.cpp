@@ -14,8 +14,7 @@ namespace placecover::io {
 namespace {
 
 Eigen::Isometry3d readPose(const YamlNode& n) {
-  return geometry::poseFromXyzRpy(n.getVector3("xyz", Eigen::Vector3d::Zero()),
-                                  n.getVector3("rpy", Eigen::Vector3d::Zero()));
+  return geometry::poseFromXyzRpy(n.getVector3("xyz", Eigen::Vector3d::Zero()), n.getRpy("rpy"));
 }
 
 double positive(const YamlNode& n, const std::string& key, double fallback) {
@@ -81,12 +80,17 @@ void readTargets(const YamlNode& root, Scenario& s) {
   if (!targets.isSequence() || targets.size() == 0) {
     targets.fail("needs at least one target surface");
   }
+  std::vector<collision::EnvironmentMesh> solid;  // added after all `part` lookups
   for (std::size_t i = 0; i < targets.size(); ++i) {
     const YamlNode t = targets.at(i);
-    t.allowOnly({"name", "box", "mesh", "rectangle", "part", "scale", "xyz", "rpy"});
+    t.allowOnly({"name", "box", "mesh", "rectangle", "part", "scale", "xyz", "rpy", "obstacle"});
     TargetSurface surface;
     surface.name = t.getString("name", "target_" + std::to_string(i));
     if (t.has("part")) {
+      if (t.has("obstacle")) {
+        t["obstacle"].fail("does not apply to a 'part' target (the environment item is solid)");
+      }
+      surface.obstacle = true;
       const std::string part = t["part"].asString();
       bool found = false;
       for (const auto& e : s.environment) {
@@ -98,10 +102,15 @@ void readTargets(const YamlNode& root, Scenario& s) {
       if (!found) t["part"].fail("no environment item is named '" + part + "'");
     } else {
       surface.mesh = readShape(t, true);
+      // Boxes and meshes are solid bodies; a rectangle is a thin patch, typically painted onto
+      // an environment item (docs/scenario-format.md).
+      surface.obstacle = t.getBool("obstacle", !t.has("rectangle"));
+      if (surface.obstacle) solid.push_back({surface.name, surface.mesh});
     }
     if (!(surface.mesh.area() > 0.0)) t.fail("target surface '" + surface.name + "' has no area");
     s.targets.push_back(std::move(surface));
   }
+  for (auto& m : solid) s.environment.push_back(std::move(m));
 }
 
 void readPlacements(const YamlNode& root, Scenario& s) {
@@ -112,6 +121,7 @@ void readPlacements(const YamlNode& root, Scenario& s) {
     if (!poses.isSequence()) poses.fail("expected a list of [x, y, yaw]");
     for (std::size_t i = 0; i < poses.size(); ++i) {
       const Eigen::Vector3d v = poses.at(i).asVector3();
+      poses.at(i).warnIfDegrees(v.z());
       s.explicit_poses.push_back(geometry::planarPose(v.x(), v.y(), v.z()));
     }
   }
@@ -128,6 +138,7 @@ void readPlacements(const YamlNode& root, Scenario& s) {
       r.spacing = positive(g, "spacing", 1.0);
       r.yaw_count = atLeast(g, "yaw_count", 8, 1);
       r.yaw_offset = g.getDouble("yaw_offset", 0.0);
+      if (g.has("yaw_offset")) g["yaw_offset"].warnIfDegrees(r.yaw_offset);
       s.regions.push_back(r);
     }
   }
@@ -210,6 +221,7 @@ void readSettings(const YamlNode& root, Scenario& s) {
                  "edge_time_limit",
                  "simplification_steps",
                  "max_placements",
+                 "coverage_target",
                  "edge_max_samples",
                  "edge_check_step",
                  "mode",
@@ -234,6 +246,10 @@ void readSettings(const YamlNode& root, Scenario& s) {
     al.edge_time_limit = positive(a, "edge_time_limit", al.edge_time_limit);
     al.simplification_steps = atLeast(a, "simplification_steps", al.simplification_steps, 0);
     al.max_placements = atLeast(a, "max_placements", al.max_placements, 0);
+    al.coverage_target = a.getDouble("coverage_target", al.coverage_target);
+    if (!(al.coverage_target > 0.0 && al.coverage_target <= 1.0)) {
+      a["coverage_target"].fail("must be in (0, 1]");
+    }
     if (a.has("edge_max_samples")) al.edge_max_samples = a["edge_max_samples"].asUint64();
     al.edge_check_step = positive(a, "edge_check_step", al.edge_check_step);
     readStrategy(a, al);
@@ -241,11 +257,16 @@ void readSettings(const YamlNode& root, Scenario& s) {
   if (root.has("reachability")) {
     const YamlNode r = root["reachability"];
     r.allowOnly({"path", "resolution", "samples", "directions", "seed"});
-    if (r.has("path")) s.reachability.path = r.dir() / r["path"].asString();
-    s.reachability.resolution = positive(r, "resolution", s.reachability.resolution);
-    if (r.has("samples")) s.reachability.samples = r["samples"].asUint64();
-    s.reachability.directions = atLeast(r, "directions", s.reachability.directions, 1);
-    if (r.has("seed")) s.reachability.seed = r["seed"].asUint64();
+    auto& rs = s.reachability;
+    if (r.has("path")) rs.path = r.dir() / r["path"].asString();
+    rs.resolution = positive(r, "resolution", rs.resolution);
+    if (r.has("samples")) rs.samples = r["samples"].asUint64();
+    rs.directions = atLeast(r, "directions", rs.directions, 1);
+    if (r.has("seed")) rs.seed = r["seed"].asUint64();
+    rs.resolution_given = r.has("resolution");
+    rs.samples_given = r.has("samples");
+    rs.directions_given = r.has("directions");
+    rs.seed_given = r.has("seed");
   }
   if (root.has("seed")) s.seed = root["seed"].asUint64();
 }

@@ -50,6 +50,7 @@ nlohmann::json configToJson(const Scenario& s) {
             {"edge_time_limit", a.edge_time_limit},
             {"simplification_steps", a.simplification_steps},
             {"max_placements", a.max_placements},
+            {"coverage_target", a.coverage_target},
             {"edge_max_samples", a.edge_max_samples},
             {"edge_check_step", a.edge_check_step},
             {"reach_dilation", a.reach_dilation},

@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "placecover/core/error.hpp"
+#include "placecover/core/log.hpp"
 
 namespace placecover::io {
 
@@ -27,6 +29,32 @@ YamlNode YamlNode::loadFile(const std::filesystem::path& file) {
 
 void YamlNode::fail(const std::string& what) const {
   throw ParseError(file_, (path_.empty() ? std::string() : "key '" + path_ + "': ") + what);
+}
+
+void YamlNode::warn(const std::string& what) const {
+  log::warn(file_ + ": " + (path_.empty() ? std::string() : "key '" + path_ + "': ") + what);
+}
+
+void YamlNode::warnIfDegrees(double value_rad) const {
+  if (std::abs(value_rad) <= 2.0 * std::numbers::pi + 1e-9) return;
+  std::ostringstream v;
+  v << value_rad;
+  warn("angle " + v.str() +
+       " is above 2 pi in magnitude and looks like degrees (angles are in "
+       "radians)");
+}
+
+Eigen::Vector3d YamlNode::getRpy(const std::string& key) const {
+  if (!has(key)) return Eigen::Vector3d::Zero();
+  const YamlNode n = (*this)[key];
+  const Eigen::Vector3d rpy = n.asVector3();
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(rpy[i]) > 2.0 * std::numbers::pi + 1e-9) {
+      n.warnIfDegrees(rpy[i]);
+      break;
+    }
+  }
+  return rpy;
 }
 
 bool YamlNode::has(const std::string& key) const {

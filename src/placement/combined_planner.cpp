@@ -1,8 +1,16 @@
 #include "placecover/placement/combined_planner.hpp"
 
+#include <cmath>
+
 #include "placecover/core/timer.hpp"
 
 namespace placecover::placement {
+
+bool targetReached(const CombinedSettings& settings, std::size_t covered, std::size_t points) {
+  return settings.coverage_target < 1.0 &&
+         static_cast<double>(covered) >=
+             std::ceil(settings.coverage_target * static_cast<double>(points) - 1e-9);
+}
 
 coverage::PlacementContext placementContext(const CombinedProblem& problem,
                                             const CombinedSettings& settings, int pose_index) {
@@ -47,6 +55,7 @@ Solution planCombined(const CombinedProblem& problem, const CombinedSettings& se
         static_cast<int>(sol.partials.size()) >= settings.max_placements) {
       break;
     }
+    if (targetReached(settings, covered.count(), T.size())) break;
     const std::size_t i = selector.select(R);
     PartialSolution part;
     part.pose_index = R.pose[i];
@@ -55,6 +64,9 @@ Solution planCombined(const CombinedProblem& problem, const CombinedSettings& se
     part.plan = coverage::planCoverage(placementContext(problem, settings, part.pose_index),
                                        R.sets[i].ids(), planners);
     ++sol.poses_considered;
+    ++sol.poses_planned;
+    sol.guards_found += static_cast<std::size_t>(part.plan.selected_guards);
+    sol.edges_solved += static_cast<std::size_t>(part.plan.edges_solved);
     sol.guard_sampling_s += part.plan.guard_seconds;
     sol.trajectory_planning_s += part.plan.trajectory_seconds;
     sol.tsp_s += part.plan.tsp_seconds;

@@ -49,10 +49,12 @@ int LazyGreedy::next(const Bitset& remaining) {
 
 void LazyGreedy::exclude(int pose) { excluded_[static_cast<std::size_t>(pose)] = 1; }
 
-std::vector<int> lazyGreedyCover(VerifiedRelation& relation, Bitset remaining) {
+std::vector<int> lazyGreedyCover(VerifiedRelation& relation, Bitset remaining,
+                                 std::size_t stop_at) {
   LazyGreedy lazy(relation, remaining);
   std::vector<int> picks;
-  for (int g = lazy.next(remaining); g >= 0; g = lazy.next(remaining)) {
+  for (int g = remaining.count() > stop_at ? lazy.next(remaining) : -1; g >= 0;
+       g = remaining.count() > stop_at ? lazy.next(remaining) : -1) {
     picks.push_back(g);
     remaining.subtract(relation.coverable(static_cast<std::size_t>(g)));
   }

@@ -1,6 +1,7 @@
 #include "placecover/placement/verified_planner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 
@@ -27,13 +28,21 @@ const char* toString(SelectorKind k) {
 namespace {
 
 // The ILP's placements, in greedy order of their verified sets.
-std::vector<int> ilpOrder(VerifiedRelation& rel, std::size_t n_points, double time_limit_s,
-                          SelectionReport& report) {
+std::vector<int> ilpOrder(VerifiedRelation& rel, std::size_t n_points, std::size_t required,
+                          double time_limit_s, SelectionReport& report) {
   std::vector<Bitset> sets;
   sets.reserve(rel.size());
-  for (std::size_t g = 0; g < rel.size(); ++g) sets.push_back(rel.coverable(g));
+  Bitset coverable(n_points);
+  for (std::size_t g = 0; g < rel.size(); ++g) {
+    sets.push_back(rel.coverable(g));
+    coverable.unite(sets.back());
+  }
   SetCoverSettings cs;
   cs.time_limit_s = time_limit_s;
+  const std::size_t known = coverable.count();
+  if (required < known && known > 0) {
+    cs.coverage = static_cast<double>(required) / static_cast<double>(known);
+  }
   const SetCoverResult res = solveSetCover(sets, n_points, cs);
   report.ilp_placements = static_cast<int>(res.chosen.size());
   report.ilp_lower_bound = res.lower_bound;
@@ -62,22 +71,27 @@ std::vector<int> ilpOrder(VerifiedRelation& rel, std::size_t n_points, double ti
 // The placements to plan, in order: the greedy cover of the verified relation (lazy or eager),
 // or the set-cover ILP's placements, over every pose (selector ilp) or over the poses the lazy
 // greedy verified (improve ilp).
-std::vector<int> selectPlacements(VerifiedRelation& rel, std::size_t n_points,
+// @p required: points to cover (n_points: every coverable one).
+std::vector<int> selectPlacements(VerifiedRelation& rel, std::size_t n_points, std::size_t required,
                                   const VerifiedPlanSettings& vs, SelectionReport& report) {
   if (vs.selector != SelectorKind::kLazy) rel.verifyEverything();
-  if (vs.selector == SelectorKind::kIlp)
-    return ilpOrder(rel, n_points, vs.ilp_time_limit_s, report);
+  if (vs.selector == SelectorKind::kIlp) {
+    return ilpOrder(rel, n_points, required, vs.ilp_time_limit_s, report);
+  }
   Bitset all(n_points);
   all.setAll();
-  std::vector<int> picks = lazyGreedyCover(rel, all);
+  std::vector<int> picks = lazyGreedyCover(rel, all, n_points - required);
   report.greedy_placements = static_cast<int>(picks.size());
   if (vs.improve == ImproveKind::kIlp && picks.size() > 1) {
-    return ilpOrder(rel, n_points, vs.ilp_time_limit_s, report);
+    return ilpOrder(rel, n_points, required, vs.ilp_time_limit_s, report);
   }
   return picks;
 }
 
-void addTimes(Solution& sol, const coverage::CoveragePlan& plan) {
+void addPlanTotals(Solution& sol, const coverage::CoveragePlan& plan) {
+  ++sol.poses_planned;
+  sol.guards_found += static_cast<std::size_t>(plan.selected_guards);
+  sol.edges_solved += static_cast<std::size_t>(plan.edges_solved);
   sol.guard_sampling_s += plan.guard_seconds;
   sol.trajectory_planning_s += plan.trajectory_seconds;
   sol.tsp_s += plan.tsp_seconds;
@@ -108,7 +122,12 @@ Solution planVerified(const CombinedProblem& problem, const CombinedSettings& se
   Bitset remaining(T.size());
   remaining.setAll();
   Stopwatch select_time;
-  const std::vector<int> queue = selectPlacements(rel, T.size(), verified, sol.selection);
+  const std::size_t required =
+      settings.coverage_target < 1.0
+          ? static_cast<std::size_t>(
+                std::ceil(settings.coverage_target * static_cast<double>(T.size()) - 1e-9))
+          : T.size();
+  const std::vector<int> queue = selectPlacements(rel, T.size(), required, verified, sol.selection);
   sol.selection.selection_s = select_time.seconds();
   LazyGreedy lazy(rel, remaining);  // patches points that planning did not cover
   for (int g : queue) lazy.exclude(g);
@@ -119,6 +138,7 @@ Solution planVerified(const CombinedProblem& problem, const CombinedSettings& se
         static_cast<int>(sol.partials.size()) >= settings.max_placements) {
       break;
     }
+    if (targetReached(settings, covered.count(), T.size())) break;
     const int g = next_queued < queue.size() ? queue[next_queued++] : lazy.next(remaining);
     if (g < 0) break;
     const auto gi = static_cast<std::size_t>(g);
@@ -133,7 +153,7 @@ Solution planVerified(const CombinedProblem& problem, const CombinedSettings& se
     coverage::PlacementContext ctx = placementContext(problem, settings, g);
     ctx.known_solution = [&rel, gi](int t) { return rel.solution(gi, t); };
     part.plan = coverage::planCoverage(ctx, targets.ids(), planners);
-    addTimes(sol, part.plan);
+    addPlanTotals(sol, part.plan);
     if (part.plan.covered.empty()) continue;
     for (int t : part.plan.covered) covered.set(static_cast<std::size_t>(t));
     remaining.subtract(covered);

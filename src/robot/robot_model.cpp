@@ -1,7 +1,9 @@
 #include "placecover/robot/robot_model.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <numbers>
@@ -145,6 +147,11 @@ void RobotModel::resolveDofs(const RobotDescription& d) {
     if (j < 0) fail("planning joint '" + name + "' is not a joint of the robot");
     const Joint& jt = joints_[static_cast<std::size_t>(j)];
     if (jt.type == JointType::kFixed) fail("planning joint '" + name + "' is a fixed joint");
+    if (!jt.mimic_joint.empty()) {
+      fail("planning joint '" + name + "' is a URDF mimic joint of '" + jt.mimic_joint +
+           "' (planning it would drop the mimic relation): plan '" + jt.mimic_joint +
+           "' instead, or use a coupling");
+    }
     if (planning_of_dof[static_cast<std::size_t>(jt.dof)] >= 0) {
       fail("planning joint '" + name + "' is listed twice");
     }
@@ -191,6 +198,13 @@ void RobotModel::resolveDofs(const RobotDescription& d) {
     const int j = jointIndex(name);
     if (j < 0) fail("locked joint '" + name + "' is not a joint of the robot");
     if (!std::isfinite(value)) fail("locked joint '" + name + "' has a non-finite value");
+    const int dof = joints_[static_cast<std::size_t>(j)].dof;
+    if (dof >= 0 && planning_of_dof[static_cast<std::size_t>(dof)] >= 0) {
+      fail("joint '" + name + "' is both a planning joint and a locked joint");
+    }
+    if (coupling_of.count(name) != 0) {
+      fail("joint '" + name + "' is both a coupled joint and a locked joint");
+    }
     locked[name] = value;
   }
   // Resolve each dof recursively (mimic chains), detecting cycles.
@@ -341,6 +355,7 @@ void RobotModel::resolveMisc(const RobotDescription& d) {
     fail("stability margin must be >= 0, got " + fmtNum(d.stability_margin));
   }
   margin_ = d.stability_margin;
+  acm_mode_ = d.acm_mode;
   if (!std::isfinite(d.payload_mass) || d.payload_mass < 0) {
     fail("payload mass must be >= 0, got " + fmtNum(d.payload_mass));
   }
@@ -365,12 +380,30 @@ void hashPose(Hasher& h, const Eigen::Isometry3d& X) {
     for (int j = 0; j < 4; ++j) h.value(X.matrix()(i, j));
   }
 }
+
+/// FNV hash of a file's bytes; a marker hash when the file cannot be read (the collision model
+/// reports that file when it loads the mesh).
+std::uint64_t fileContentHash(const std::filesystem::path& path) {
+  Hasher h;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    h.str("unreadable");
+    return h.digest();
+  }
+  std::array<char, 1 << 16> buf{};
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    h.bytes(buf.data(), static_cast<std::size_t>(in.gcount()));
+  }
+  return h.digest();
+}
 }  // namespace
 
 void RobotModel::computeHash() {
   Hasher h;
-  h.str("placecover-robot-v1");
+  h.str("placecover-robot-v2");
   h.str(name_);
+  std::map<std::filesystem::path, std::uint64_t> mesh_contents;  // links often share a mesh
   for (const auto& l : links_) {
     h.str(l.name);
     h.value(l.parent_joint);
@@ -379,6 +412,13 @@ void RobotModel::computeHash() {
       for (int i = 0; i < 3; ++i) h.value(s.size[i]);
       for (int i = 0; i < 3; ++i) h.value(s.scale[i]);
       h.str(s.mesh_path.filename().string());
+      if (s.type == ShapeType::kMesh) {
+        auto it = mesh_contents.find(s.mesh_path);
+        if (it == mesh_contents.end()) {
+          it = mesh_contents.emplace(s.mesh_path, fileContentHash(s.mesh_path)).first;
+        }
+        h.value(it->second);
+      }
       hashPose(h, s.X_LS);
     }
   }

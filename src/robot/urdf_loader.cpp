@@ -5,12 +5,15 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <numbers>
 #include <sstream>
 
 #include "placecover/core/error.hpp"
+#include "placecover/core/log.hpp"
 
 namespace placecover::robot {
 
@@ -72,17 +75,26 @@ std::filesystem::path resolveUri(const std::string& uri, const std::string& sour
     const std::string name = rest.substr(0, rest.find('/'));
     const std::string tail =
         rest.find('/') == std::string::npos ? "" : rest.substr(rest.find('/') + 1);
+    fs::path package_dir;  // the first root holding a folder NAME: the package was found
     for (const auto& root : opt.package_roots) {
       for (const fs::path& candidate : {root / name / tail, root / tail, root / rest}) {
         if (fs::is_regular_file(candidate, ec)) return candidate;
       }
+      if (package_dir.empty() && fs::is_directory(root / name, ec)) package_dir = root / name;
     }
-    if (opt.require_meshes) {
+    if (!opt.require_meshes) return {};
+    if (!package_dir.empty()) {
+      throw ParseError(source, "cannot resolve mesh '" + uri + "': package '" + name +
+                                   "' found at " + package_dir.string() + ", but it has no file '" +
+                                   tail + "' (looked for " + (package_dir / tail).string() + ")");
+    }
+    if (opt.package_roots.empty()) {
       throw ParseError(source, "cannot resolve mesh '" + uri + "' (package '" + name +
-                                   "' not found in " + std::to_string(opt.package_roots.size()) +
-                                   " package roots)");
+                                   "' not found: no package_roots given in the robot config)");
     }
-    return {};
+    throw ParseError(source, "cannot resolve mesh '" + uri + "' (package '" + name +
+                                 "' not found in " + std::to_string(opt.package_roots.size()) +
+                                 " package roots)");
   }
   fs::path p = uri.rfind(file, 0) == 0 ? fs::path(uri.substr(file.size())) : fs::path(uri);
   if (p.is_relative()) p = base_dir / p;
@@ -147,10 +159,54 @@ JointType toJointType(const urdf::Joint& j, const std::string& source) {
   throw ParseError(source, "joint '" + j.name + "' has an unknown type");
 }
 
+// "joint 'j1'" / "link 'l1' <collision>": where an <origin> sits, for warnings.
+std::string originOwner(const tinyxml2::XMLElement& origin) {
+  std::string where;
+  for (const tinyxml2::XMLNode* n = origin.Parent(); n != nullptr; n = n->Parent()) {
+    const tinyxml2::XMLElement* e = n->ToElement();
+    if (e == nullptr) break;
+    const std::string tag = e->Name();
+    const char* name = e->Attribute("name");
+    if ((tag == "joint" || tag == "link") && name != nullptr) {
+      return tag + " '" + name + "'" + where;
+    }
+    where = " <" + tag + ">" + where;
+  }
+  return where.empty() ? std::string("<robot>") : where.substr(1);
+}
+
+// Collects the <origin rpy="..."> elements with an angle beyond 2 pi in magnitude.
+void collectDegreeOrigins(const tinyxml2::XMLElement& e, std::vector<std::string>& out) {
+  for (const auto* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+    const char* rpy = std::string(c->Name()) == "origin" ? c->Attribute("rpy") : nullptr;
+    if (rpy != nullptr) {
+      std::istringstream in(rpy);
+      double v = 0.0;
+      while (in >> v) {
+        if (std::abs(v) > 2.0 * std::numbers::pi + 1e-9) {
+          out.push_back(originOwner(*c) + " <origin rpy=\"" + rpy + "\">");
+          break;
+        }
+      }
+    }
+    collectDegreeOrigins(*c, out);
+  }
+}
+
+// One warning for all the <origin rpy> that look like degrees (URDF angles are radians).
+void warnDegreeOrigins(const std::vector<std::string>& found, const std::string& source) {
+  if (found.empty()) return;
+  std::string list = found.front();
+  if (found.size() > 1) list += " and " + std::to_string(found.size() - 1) + " more origins";
+  log::warn(source + ": " + list +
+            ": an angle above 2 pi in magnitude looks like degrees (URDF rpy is in radians)");
+}
+
 }  // namespace
 
 RobotDescription parseUrdf(const std::string& xml, const std::string& source,
                            const std::filesystem::path& base_dir, const UrdfOptions& options) {
+  std::vector<std::string> degree_origins;
   {
     tinyxml2::XMLDocument doc;
     if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
@@ -159,6 +215,7 @@ RobotDescription parseUrdf(const std::string& xml, const std::string& source,
     if (doc.RootElement() == nullptr || std::string(doc.RootElement()->Name()) != "robot") {
       throw ParseError(source, "not a URDF: the root element must be <robot>");
     }
+    collectDegreeOrigins(*doc.RootElement(), degree_origins);
   }
   urdf::ModelInterfaceSharedPtr urdf_model;
   {
@@ -173,6 +230,7 @@ RobotDescription parseUrdf(const std::string& xml, const std::string& source,
                                                        : firstLine(handler.first_error)));
     }
   }
+  warnDegreeOrigins(degree_origins, source);
   RobotDescription d;
   d.name = urdf_model->getName();
   d.source = source;

@@ -107,5 +107,107 @@ else
   echo "FAIL: bound.json of small_humanoid: $(cat "$tmp/bound.out")"
 fi
 
+# check DESCRIPTION -- command...: passes when the command succeeds.
+check() {
+  local what=$1
+  shift 2
+  if "$@"; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "FAIL: $what"
+  fi
+}
+
+# Robot config mistakes are one-line errors naming the joint; a massless robot warns (one line)
+# and robot check says stability is not checked.
+cat >"$tmp/two.urdf" <<'URDF'
+<?xml version="1.0"?>
+<robot name="two">
+  <link name="base"><collision><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link>
+  <link name="l1"><collision><origin xyz="0.25 0 0"/><geometry><cylinder radius="0.05" length="0.5"/></geometry></collision></link>
+  <link name="l2"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0.5 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="j1"/></joint>
+</robot>
+URDF
+cat >"$tmp/two.yaml" <<YAML
+urdf: two.urdf
+base_link: base
+tool: {link: l2}
+planning_joints: [j1]
+support_polygon: [[-1, -1], [1, -1], [1, 1], [-1, 1]]
+YAML
+expect 0 "$tmp/two.yaml: robot 'two' has no mass" -- "$bin" robot check "$tmp/two.yaml"
+check "robot check of a massless robot says stability is not checked" -- \
+  grep -q "^stability at transport: not checked (the robot has no mass" "$tmp/out"
+sed 's/\[j1\]/[j1, j2]/' "$tmp/two.yaml" >"$tmp/mimic.yaml"
+expect 2 "$tmp/mimic.yaml: planning joint 'j2' is a URDF mimic joint of 'j1'" -- \
+  "$bin" robot check "$tmp/mimic.yaml"
+cp "$tmp/two.yaml" "$tmp/locked.yaml"
+echo "locked_joints: {j1: 0.0}" >>"$tmp/locked.yaml"
+expect 2 "$tmp/locked.yaml: joint 'j1' is both a planning joint and a locked joint" -- \
+  "$bin" robot check "$tmp/locked.yaml"
+cp "$tmp/two.yaml" "$tmp/acm.yaml"
+echo "acm: fast" >>"$tmp/acm.yaml"
+expect 2 "$tmp/acm.yaml: key 'acm': unknown name 'fast' (expected sampled | conservative)" -- \
+  "$bin" robot check "$tmp/acm.yaml"
+
+# A box target is an obstacle: through the robot, it leaves no valid placement.
+cat >"$tmp/hood.yaml" <<YAML
+robot: $src/robots/humanoid/robot.yaml
+targets: [{name: hood, box: {size: [2, 2, 0.1]}, xyz: [0, 0, 1]}]
+placements: {poses: [[0, 0, 0]]}
+YAML
+expect 2 "$tmp/hood.yaml: none of the 1 placements is valid" -- \
+  "$bin" plan "$tmp/hood.yaml" --out "$tmp/o9"
+
+# A given map must match the settings the scenario states.
+"$bin" reachmap build "$src/robots/humanoid/robot.yaml" --samples 3000 --resolution 0.2 \
+  --directions 8 --out "$tmp/h.pcrm" >/dev/null 2>&1
+cat >"$tmp/mapres.yaml" <<YAML
+robot: $src/robots/humanoid/robot.yaml
+targets: [{rectangle: {size: [0.4, 0.4]}, xyz: [50, 50, 0.8]}]
+placements: {poses: [[0, -0.75, 0]]}
+algorithm: {target_points: 20}
+reachability: {path: h.pcrm, resolution: 0.1}
+YAML
+"$bin" plan "$tmp/mapres.yaml" --out "$tmp/o10" >"$tmp/out" 2>"$tmp/err"
+check "plan mapres.yaml exits 2" -- test $? -eq 2
+# (after the status line "loading reachability map ...")
+check "plan mapres.yaml names the map and the setting ($(cat "$tmp/err"))" -- \
+  test "$(tail -n 1 "$tmp/err")" = "placecover: error: $tmp/h.pcrm: reachability map was built \
+with resolution 0.2, but $tmp/mapres.yaml sets reachability.resolution: 0.1 (rebuild the map or \
+drop the key)"
+no_output_left o9 o10
+
+# Nothing covered: the summary names the phase that came up empty.
+sed 's/, resolution: 0.1//' "$tmp/mapres.yaml" >"$tmp/far.yaml"
+for mode in best paper; do
+  "$bin" plan "$tmp/far.yaml" --mode $mode --out "$tmp/far_$mode" >"$tmp/out" 2>"$tmp/err"
+  check "plan far.yaml --mode $mode exits 0" -- test $? -eq 0
+  check "plan far.yaml --mode $mode: exit 0 and the reachability phase named ($(cat "$tmp/err"))" \
+    -- grep -q "^no target point covered: phase 'reachability relation': no target point" \
+    "$tmp/out"
+done
+
+# A table top facing down, with a tight tolerance: reachable by position, never by a guard.
+cat >"$tmp/away.yaml" <<YAML
+robot: $src/robots/humanoid/robot.yaml
+targets: [{rectangle: {size: [0.3, 0.3]}, xyz: [0, 0, 0.9], rpy: [3.14159, 0, 0]}]
+placements: {poses: [[0, -0.6, 0]]}
+task: {normal_tolerance: 0.05}
+algorithm: {target_points: 20}
+reachability: {resolution: 0.1, samples: 20000}
+YAML
+for phase in "paper guard sampling" "best verification"; do
+  mode=${phase%% *}
+  "$bin" plan "$tmp/away.yaml" --mode "$mode" --out "$tmp/away_$mode" >"$tmp/out" 2>&1
+  check "plan away.yaml --mode $mode names phase '${phase#* }' ($(tail -n 3 "$tmp/out"))" -- \
+    grep -q "^no target point covered: phase '${phase#* }': " "$tmp/out"
+done
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

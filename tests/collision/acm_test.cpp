@@ -187,6 +187,69 @@ TEST(Acm, SampledPairsNeverDisableAPairThatCanCollide) {
   EXPECT_EQ(reasonOf(m, "base", "l2"), AllowReason::kChecked);
 }
 
+// Two arms on one base, 5 m apart: their links never touch. Link names have white space.
+std::shared_ptr<const robot::RobotModel> twoArms(robot::AcmMode mode) {
+  using robot::JointType;
+  robot::RobotDescription d;
+  d.name = "two arms";
+  d.links = {makeLink("base"), makeLink("upper arm"), makeLink("far\tlink 100%")};
+  d.links[0].collisions = {testing::boxShape({0.2, 0.2, 0.2}, {0, 0, 0})};
+  d.links[1].collisions = {testing::boxShape({0.5, 0.05, 0.05}, {0.25, 0, 0})};
+  d.links[2].collisions = {testing::boxShape({0.5, 0.05, 0.05}, {0.25, 0, 0})};
+  d.joints = {makeJoint("j1", JointType::kRevolute, 0, 1, {0, 0, 1}, {0, 0, 1}, -3, 3),
+              makeJoint("j2", JointType::kRevolute, 0, 2, {5, 0, 1}, {0, 0, 1}, -3, 3)};
+  d.base_link = "base";
+  d.tool_link = "upper arm";
+  d.planning_joints = {"j1", "j2"};
+  d.acm_mode = mode;
+  return std::make_shared<const robot::RobotModel>(std::move(d));
+}
+
+TEST(Acm, ConservativeModeChecksEveryPairTheStructureAllows) {
+  testing::TempDir tmp;
+  CollisionSettings s;
+  s.acm_samples = 200;
+  s.cache_dir = tmp.path();
+  const CollisionModel sampled(twoArms(robot::AcmMode::kSampled), {}, s);
+  EXPECT_EQ(reasonOf(sampled, "upper arm", "far\tlink 100%"), AllowReason::kNever);
+  EXPECT_TRUE(sampled.checkedLinkPairs().empty());
+
+  const CollisionModel conservative(twoArms(robot::AcmMode::kConservative), {}, s);
+  EXPECT_FALSE(conservative.acmInfo().sampled);
+  EXPECT_TRUE(conservative.acmInfo().cache_file.empty());
+  EXPECT_EQ(reasonOf(conservative, "upper arm", "far\tlink 100%"), AllowReason::kChecked);
+  EXPECT_EQ(reasonOf(conservative, "base", "upper arm"), AllowReason::kAdjacent);
+  EXPECT_EQ(conservative.checkedLinkPairs().size(), 1U);
+  EXPECT_EQ(conservative.acm().count(AllowReason::kNever), 0);
+}
+
+TEST(Acm, CacheWorksForLinkNamesWithWhiteSpace) {
+  testing::TempDir tmp;
+  CollisionSettings s;
+  s.acm_samples = 200;
+  s.cache_dir = tmp.path();
+  const auto robot = twoArms(robot::AcmMode::kSampled);
+  const CollisionModel first(robot, {}, s);
+  ASSERT_TRUE(first.acmInfo().sampled);
+  EXPECT_FALSE(first.acmInfo().from_cache);
+  ASSERT_TRUE(std::filesystem::exists(first.acmInfo().cache_file)) << first.acmInfo().cache_file;
+  const std::string contents = readFile(first.acmInfo().cache_file);
+  EXPECT_NE(contents.find("pair upper%20arm far%09link%20100%25 never\n"), std::string::npos)
+      << contents;
+  const CollisionModel second(robot, {}, s);
+  EXPECT_TRUE(second.acmInfo().from_cache);
+  EXPECT_EQ(reasonOf(second, "upper arm", "far\tlink 100%"), AllowReason::kNever);
+  EXPECT_EQ(second.checkedLinkPairs(), first.checkedLinkPairs());
+
+  // A malformed escape is a corrupt cache: rebuilt.
+  std::string bad = contents;
+  bad.replace(bad.find("%25"), 3, "%G5");
+  std::ofstream(first.acmInfo().cache_file, std::ios::trunc) << bad;
+  const CollisionModel rebuilt(robot, {}, s);
+  EXPECT_FALSE(rebuilt.acmInfo().from_cache);
+  EXPECT_EQ(readFile(first.acmInfo().cache_file), contents);
+}
+
 TEST(Acm, DefaultCacheDirFollowsTheEnvironment) {
   const char* old = std::getenv("PLACECOVER_CACHE_DIR");
   const std::string saved = old ? old : "";

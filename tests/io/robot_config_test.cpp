@@ -149,5 +149,153 @@ TEST(RobotConfigErrors, TransportOutsideLimits) {
   EXPECT_EQ(errorOf(c), c.string() + ": transport value 3 of 'j1' is outside its limits [-1, 1]");
 }
 
+// @p s with the first @p from replaced by @p to.
+std::string sub(std::string s, const std::string& from, const std::string& to) {
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) s.replace(pos, from.size(), to);
+  return s;
+}
+
+// Loads the config and returns what it logged on stderr (warnings).
+std::string warningsOf(const std::filesystem::path& p) {
+  ::testing::internal::CaptureStderr();
+  try {
+    loadRobotConfig(p);
+  } catch (...) {
+    ::testing::internal::GetCapturedStderr();
+    throw;
+  }
+  return ::testing::internal::GetCapturedStderr();
+}
+
+int occurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto pos = text.find(what); pos != std::string::npos; pos = text.find(what, pos + 1)) ++n;
+  return n;
+}
+
+TEST(RobotConfigErrors, MimicJointAsPlanningJoint) {
+  TempDir dir;
+  dir.write("two.urdf", sub(urdf(), "</joint>\n</robot>",
+                            "<mimic joint=\"j1\" multiplier=\"2\"/></joint>\n</robot>"));
+  const auto c = dir.write("robot.yaml", kConfig);
+  EXPECT_EQ(errorOf(c), c.string() +
+                            ": planning joint 'j2' is a URDF mimic joint of 'j1' (planning it "
+                            "would drop the mimic relation): plan 'j1' instead, or use a coupling");
+  const auto ok = dir.write("ok.yaml", sub(kConfig, "[j1, j2]", "[j1]"));
+  const auto model = loadRobotConfig(ok);
+  EXPECT_EQ(model->numPlanning(), 1);
+  EXPECT_DOUBLE_EQ(model->couplingMatrix()(1, 0), 2.0);  // the mimic relation is kept
+}
+
+TEST(RobotConfigErrors, JointBothPlannedAndLocked) {
+  TempDir dir;
+  dir.write("two.urdf", urdf());
+  const auto c = dir.write("robot.yaml", std::string(kConfig) + "locked_joints: {j2: 0.1}\n");
+  EXPECT_EQ(errorOf(c), c.string() + ": joint 'j2' is both a planning joint and a locked joint");
+  const auto c2 = dir.write("coupled.yaml", sub(kConfig, "[j1, j2]", "[j1]") +
+                                                "locked_joints: {j2: 0.1}\n"
+                                                "couplings: [{joint: j2, terms: {j1: 1.0}}]\n");
+  EXPECT_EQ(errorOf(c2), c2.string() + ": joint 'j2' is both a coupled joint and a locked joint");
+}
+
+TEST(RobotConfigWarnings, ContinuousPlanningJointWarnsOnceNamingIt) {
+  TempDir dir;
+  dir.write("two.urdf", urdf());
+  const auto c = dir.write("robot.yaml", kConfig);
+  const std::string err = warningsOf(c);
+  EXPECT_EQ(occurrences(err, "[warning] " + c.string() +
+                                 ": continuous joint 'j2' is planned as revolute with limits "
+                                 "[-pi, pi] and no wrap-around (docs/robot-config.md)\n"),
+            1)
+      << err;
+  EXPECT_EQ(occurrences(err, "[warning]"), 1) << err;
+  // Locked at a constant value, the continuous joint does not matter.
+  EXPECT_EQ(warningsOf(dir.write("locked.yaml", sub(kConfig, "[j1, j2]", "[j1]"))), "");
+}
+
+TEST(RobotConfigWarnings, MasslessRobotWarnsAndIsNotCheckedForStability) {
+  TempDir dir;
+  std::string s = urdf();
+  const auto b = s.find("<inertial>");
+  s.erase(b, s.find("</inertial>") + 11 - b);
+  dir.write("two.urdf", s);
+  const std::string cfg = sub(kConfig, "[j1, j2]", "[j1]");
+  const auto c =
+      dir.write("robot.yaml", cfg + "support_polygon: [[1, 1], [2, 1], [2, 2], [1, 2]]\n");
+  const std::string err = warningsOf(c);
+  EXPECT_NE(err.find("[warning] " + c.string() +
+                     ": robot 'two' has no mass (no <inertial> in the URDF): its centre of mass "
+                     "is undefined and static stability is not checked\n"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(loadRobotConfig(c)->totalMass(), 0.0);
+  // With a payload, its mass is all that counts.
+  const auto p = dir.write("payload.yaml", cfg +
+                                               "support_polygon: [[1, 1], [2, 1], [2, 2], [1, 2]]\n"
+                                               "payload: {mass: 5}\n");
+  EXPECT_NE(warningsOf(p).find(": no link of robot 'two' has a mass (no <inertial> in the URDF): "
+                               "static stability counts only the payload\n"),
+            std::string::npos);
+}
+
+TEST(RobotConfigWarnings, AnglesThatLookLikeDegrees) {
+  TempDir dir;
+  std::string s =
+      sub(urdf(), "<origin xyz=\"0.5 0 0\"/>", "<origin xyz=\"0.5 0 0\" rpy=\"0 0 90\"/>");
+  s = sub(s, "<origin xyz=\"0.25 0 0\"/>", "<origin xyz=\"0.25 0 0\" rpy=\"-180 0 0\"/>");
+  const auto u = dir.write("two.urdf", s);
+  const auto c = dir.write("robot.yaml",
+                           sub(kConfig, "xyz: [0.1, 0, 0]", "xyz: [0.1, 0, 0], rpy: [0, 45, 0]"));
+  const std::string err = warningsOf(c);
+  EXPECT_NE(err.find("[warning] " + u.string() +
+                     ": link 'l1' <collision> <origin rpy=\"-180 0 0\"> and 1 more origins: an "
+                     "angle above 2 pi in magnitude looks like degrees (URDF rpy is in radians)"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("[warning] " + c.string() +
+                     ": key 'tool.rpy': angle 45 is above 2 pi in magnitude and looks like "
+                     "degrees (angles are in radians)"),
+            std::string::npos)
+      << err;
+  // 2 pi itself is a legal angle.
+  const std::string fine = sub(sub(kConfig, "[j1, j2]", "[j1]"), "xyz: [0.1, 0, 0]",
+                               "xyz: [0.1, 0, 0], rpy: [0, 6.2831853, -3]");
+  dir.write("two.urdf", urdf());
+  EXPECT_EQ(warningsOf(dir.write("fine.yaml", fine)), "");
+}
+
+TEST(RobotConfigErrors, PackageFoundButMeshMissing) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "models" / "pkg" / "meshes");
+  const std::string s = sub(urdf(), "<sphere radius=\"0.05\"/>",
+                            "<mesh filename=\"package://pkg/meshes/nope.stl\"/>");
+  const auto u = dir.write("two.urdf", s);
+  const auto c = dir.write("robot.yaml", std::string(kConfig) + "package_roots: [models]\n");
+  const auto pkg = dir.path() / "models" / "pkg";
+  EXPECT_EQ(errorOf(c), u.string() +
+                            ": cannot resolve mesh 'package://pkg/meshes/nope.stl': package 'pkg' "
+                            "found at " +
+                            pkg.string() + ", but it has no file 'meshes/nope.stl' (looked for " +
+                            (pkg / "meshes/nope.stl").string() + ")");
+  dir.write("two.urdf", sub(s, "package://pkg/", "package://gone/"));
+  EXPECT_EQ(errorOf(c), u.string() +
+                            ": cannot resolve mesh 'package://gone/meshes/nope.stl' (package "
+                            "'gone' not found in 1 package roots)");
+}
+
+TEST(RobotConfig, AcmMode) {
+  TempDir dir;
+  dir.write("two.urdf", urdf());
+  EXPECT_EQ(loadRobotConfig(dir.write("a.yaml", kConfig))->acmMode(), robot::AcmMode::kSampled);
+  EXPECT_EQ(
+      loadRobotConfig(dir.write("b.yaml", std::string(kConfig) + "acm: conservative\n"))->acmMode(),
+      robot::AcmMode::kConservative);
+  const auto c = dir.write("c.yaml", std::string(kConfig) + "acm: fast\n");
+  EXPECT_EQ(errorOf(c),
+            c.string() + ": key 'acm': unknown name 'fast' (expected sampled | conservative)");
+}
+
 }  // namespace
 }  // namespace placecover::io

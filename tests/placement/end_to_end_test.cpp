@@ -3,12 +3,18 @@
 #include <tbb/global_control.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <tuple>
 
 #include "../support/temp_dir.hpp"
 #include "placecover/core/error.hpp"
+#include "placecover/io/robot_config.hpp"
 #include "placecover/io/scenario_run.hpp"
 #include "placecover/io/solution_json.hpp"
 #include "placecover/motion/path.hpp"
+#include "placecover/reachability/map_build.hpp"
+#include "placecover/reachability/map_file.hpp"
 
 namespace placecover {
 namespace {
@@ -177,6 +183,198 @@ TEST(ScenarioErrors, NoValidPlacementIsAnError) {
                   ": none of the 1 placements is valid with the robot in its transport "
                   "configuration (collision or instability)");
   }
+}
+
+const std::string kHumanoid = std::string(PLACECOVER_SOURCE_DIR) + "/robots/humanoid/robot.yaml";
+
+void useTestCache() {
+  const auto dir = std::filesystem::temp_directory_path() / "placecover-test-cache";
+  ::setenv("PLACECOVER_CACHE_DIR", dir.c_str(), 0);
+}
+
+TEST(ScenarioTargets, MeshAndBoxTargetsAreObstaclesRectanglesAreNot) {
+  testing::TempDir dir;
+  const std::string head = "robot: " + kHumanoid + "\nplacements: {poses: [[0, -0.75, 0]]}\n" +
+                           "environment: [{name: table, box: {size: [1, 1, 0.8]}}]\n";
+  const auto load = [&](const std::string& name, const std::string& targets) {
+    return io::loadScenario(dir.write(name, head + "targets:\n" + targets));
+  };
+  const io::Scenario s = load("a.yaml",
+                              "  - {name: hood, box: {size: [1, 1, 0.1]}, xyz: [0, 0, 1]}\n"
+                              "  - {name: open, box: {size: [1, 1, 0.1]}, obstacle: false}\n"
+                              "  - {name: top, rectangle: {size: [1, 1]}, xyz: [0, 0, 0.401]}\n"
+                              "  - {name: glass, rectangle: {size: [1, 1]}, obstacle: true}\n"
+                              "  - {name: part, part: table}\n");
+  ASSERT_EQ(s.environment.size(), 3U);
+  EXPECT_EQ(s.environment[0].name, "table");
+  EXPECT_EQ(s.environment[1].name, "hood");
+  EXPECT_EQ(s.environment[2].name, "glass");
+  EXPECT_NEAR(s.environment[1].mesh.area(), s.targets[0].mesh.area(), 1e-12);
+  const std::vector<bool> solid = {true, false, false, true, true};
+  for (std::size_t i = 0; i < solid.size(); ++i) EXPECT_EQ(s.targets[i].obstacle, solid[i]) << i;
+
+  const auto f = dir.write("b.yaml", head + "targets: [{part: table, obstacle: false}]\n");
+  try {
+    io::loadScenario(f);
+    ADD_FAILURE() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), f.string() +
+                                         ": key 'targets[0].obstacle': does not apply to a "
+                                         "'part' target (the environment item is solid)");
+  }
+}
+
+TEST(ScenarioTargets, ASolidTargetBlocksTheRobot) {
+  // A box target through the robot at its only placement: no valid placement any more.
+  testing::TempDir dir;
+  useTestCache();
+  const std::string text = "robot: " + kHumanoid +
+                           "\nplacements: {poses: [[0, 0, 0]]}\n"
+                           "targets: [{name: hood, box: {size: [2, 2, 0.1]}, xyz: [0, 0, 1]}]\n"
+                           "reachability: {resolution: 0.2, samples: 2000}\n";
+  const auto f = dir.write("s.yaml", text);
+  EXPECT_THROW(io::prepareScenario(io::loadScenario(f), 1), ParseError);
+  const auto open = dir.write("open.yaml", text.substr(0, text.find("xyz")) +
+                                               "obstacle: false, xyz: [0, 0, 1]}]\n"
+                                               "reachability: {resolution: 0.2, samples: 2000}\n");
+  EXPECT_EQ(io::prepareScenario(io::loadScenario(open), 1).G.size(), 1U);
+}
+
+TEST(ScenarioWarnings, AnglesThatLookLikeDegrees) {
+  testing::TempDir dir;
+  const auto f = dir.write("s.yaml", "robot: " + kHumanoid +
+                                         "\nplacements: {poses: [[0, -0.75, 90]], grid: [{min: "
+                                         "[0, 0], max: [0, 0], yaw_offset: 45}]}\n"
+                                         "targets: [{rectangle: {size: [1, 1]}, rpy: [180, 0, "
+                                         "0]}]\n");
+  ::testing::internal::CaptureStderr();
+  io::loadScenario(f);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  for (const std::string key : {"targets[0].rpy': angle 180", "placements.poses[0]': angle 90",
+                                "placements.grid[0].yaw_offset': angle 45"}) {
+    EXPECT_NE(err.find("[warning] " + f.string() + ": key '" + key +
+                       " is above 2 pi in magnitude and looks like degrees (angles are in "
+                       "radians)"),
+              std::string::npos)
+        << key << "\n"
+        << err;
+  }
+}
+
+TEST(ScenarioErrors, GivenMapMustMatchTheExplicitSettings) {
+  testing::TempDir dir;
+  useTestCache();
+  const auto robot = io::loadRobotConfig(kHumanoid);
+  const collision::CollisionModel collision(robot);
+  reachability::BuildSettings bs;
+  bs.resolution = 0.2;
+  bs.samples = 3000;
+  bs.num_directions = 16;
+  bs.seed = 4;
+  const auto map = dir.path() / "map.pcrm";
+  reachability::saveMap(map, reachability::buildMap(collision, bs));
+  const auto err = [&](const std::string& name, const std::string& robot_file,
+                       const std::string& settings) -> std::pair<std::string, std::string> {
+    const auto f = dir.write(name, "robot: " + robot_file +
+                                       "\nplacements: {poses: [[0, -0.75, 0]]}\n"
+                                       "targets: [{rectangle: {size: [0.4, 0.4]}, xyz: [0, 0, "
+                                       "0.8]}]\nreachability: {path: map.pcrm" +
+                                       settings + "}\n");
+    try {
+      io::prepareScenario(io::loadScenario(f), 1);
+    } catch (const Error& e) {
+      return {f.string(), e.what()};
+    }
+    return {f.string(), "(no error)"};
+  };
+  EXPECT_EQ(
+      err("ok.yaml", kHumanoid, ", resolution: 0.2, directions: 16, samples: 3000, seed: 4").second,
+      "(no error)");
+  EXPECT_EQ(err("implicit.yaml", kHumanoid, "").second, "(no error)");
+  for (const auto& [setting, built, wanted] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"resolution", "0.2", "0.1"},
+           {"directions", "16", "48"},
+           {"samples", "3000", "1000000"},
+           {"seed", "4", "0"}}) {
+    const auto [file, what] = err(setting + ".yaml", kHumanoid, ", " + setting + ": " + wanted);
+    EXPECT_EQ(what, map.string() + ": reachability map was built with " + setting + " " + built +
+                        ", but " + file + " sets reachability." + setting + ": " + wanted +
+                        " (rebuild the map or drop the key)");
+  }
+  // The same robot with a conservative ACM checks more pairs: the map does not fit.
+  const std::string urdf = std::string(PLACECOVER_SOURCE_DIR) + "/robots/humanoid/humanoid.urdf";
+  std::ifstream in(kHumanoid);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string cfg = text.str();
+  cfg.replace(cfg.find("urdf: humanoid.urdf"), 19, "urdf: " + urdf);
+  const auto conservative = dir.write("robot.yaml", cfg + "acm: conservative\n");
+  EXPECT_EQ(err("acm.yaml", conservative.string(), "").second,
+            map.string() +
+                ": reachability map was built for robot 'humanoid' with other allowed "
+                "self-collision pairs (robot config 'acm') or by another map version: rebuild it");
+}
+
+// A prepared scenario with a few candidate poses, for noCoverageReason.
+io::PreparedScenario fakePrepared() {
+  io::PreparedScenario p;
+  p.G.resize(7, Eigen::Isometry3d::Identity());
+  p.scenario.algorithm.lambda = 0.05;
+  io::TargetSurface hood;
+  hood.name = "hood";
+  hood.obstacle = true;
+  p.scenario.targets.push_back(hood);
+  return p;
+}
+
+TEST(NoCoverageReason, NamesThePhaseThatCameUpEmpty) {
+  const io::PreparedScenario p = fakePrepared();
+  placement::Solution sol;
+  sol.target_count = 10;
+  sol.selection.relation = "map";
+  EXPECT_EQ(io::noCoverageReason(p, sol),
+            "phase 'reachability relation': no target point is reachable from any of the 7 valid "
+            "candidate poses according to the map relation (map, algorithm.lambda 0.05); likely "
+            "cause: the placements are too far from the targets (placements) or the map is too "
+            "sparse or coarse (reachability.samples, reachability.resolution), or lambda is too "
+            "high");
+  sol.poses_planned = 2;
+  EXPECT_EQ(io::noCoverageReason(p, sol),
+            "phase 'guard sampling': the map relation finds target points reachable from 2 "
+            "placements, but IK + the state validator found no guard at any of them; likely "
+            "cause: the tool cannot face the surface within task.normal_tolerance at "
+            "task.standoff, or every such configuration collides or is unstable; the targets "
+            "'hood' are obstacles: a tool reaching into them collides (task.standoff, or "
+            "obstacle: false) (relation map is by position only: try algorithm.orientation_aware "
+            "or mode best)");
+  sol.guards_found = 5;
+  sol.edges_solved = 3;
+  EXPECT_EQ(io::noCoverageReason(p, sol),
+            "phase 'trajectory planning': 5 guards found at 2 placements, but no edge connected "
+            "any of them to the transport configuration (3 edges solved in all); likely cause: "
+            "the transport configuration is boxed in by obstacles or the edge budget is too small "
+            "(algorithm.edge_time_limit, algorithm.edge_max_samples)");
+  sol.covered = {1};
+  EXPECT_EQ(io::noCoverageReason(p, sol), "");
+
+  placement::Solution best;
+  best.selection.verified = true;
+  best.selection.relation = "verified";
+  const auto startsWith = [](const std::string& text, const std::string& prefix) {
+    return text.rfind(prefix, 0) == 0;
+  };
+  EXPECT_TRUE(startsWith(io::noCoverageReason(p, best),
+                         "phase 'reachability relation': no target point lies in the map's reach "
+                         "bound of any of the 7 valid candidate poses; likely cause: "))
+      << io::noCoverageReason(p, best);
+  best.selection.bound_pairs = 40;
+  best.selection.pairs_checked = 12;
+  EXPECT_TRUE(startsWith(io::noCoverageReason(p, best),
+                         "phase 'verification': the map's reach bound allows 40 pose x point "
+                         "pairs, but IK + the state validator found no valid configuration "
+                         "covering any of the 12 checked; likely cause: "))
+      << io::noCoverageReason(p, best);
 }
 
 }  // namespace

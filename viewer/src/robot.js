@@ -10,6 +10,19 @@ import { base64ToBytes } from './data.js';
 const LINK_COLORS = ['#7f95ab', '#c9d0d8', '#5f7488', '#e2e6ea'];
 const TOOL_COLOR = '#f08c2a';
 
+/**
+ * three's ColladaLoader turns a Z_UP file into three's y-up convention by rotating its scene by
+ * -90 degrees about x, and scales the scene by the file's <unit meter="...">. URDF mesh data is
+ * meant in the link frame as authored (MoveIt, RViz and placecover's C++ loader read it so):
+ * undo the rotation, keep the unit scale. (urdf-loader also resets the rotation of what a mesh
+ * callback returns; this does not rely on it.)
+ */
+export function colladaInAuthoredBasis(scene) {
+  scene.quaternion.identity();
+  scene.updateMatrix();
+  return scene;
+}
+
 /** Parses an embedded mesh file (by extension) into an Object3D; null when unsupported. */
 function parseMeshFile(key, base64, material) {
   const bytes = base64ToBytes(base64);
@@ -20,7 +33,7 @@ function parseMeshFile(key, base64, material) {
     return new THREE.Mesh(geometry, material);
   }
   const text = new TextDecoder().decode(bytes);
-  if (ext === '.dae') return new ColladaLoader().parse(text, '').scene;
+  if (ext === '.dae') return colladaInAuthoredBasis(new ColladaLoader().parse(text, '').scene);
   if (ext === '.obj') {
     const obj = new OBJLoader().parse(text);
     obj.traverse((c) => { if (c.isMesh) c.material = material; });

@@ -21,7 +21,8 @@ namespace placecover::collision {
 /// Settings of a CollisionModel (plain data; defaults as documented).
 struct CollisionSettings {
   /// Random planning configurations used to find link pairs that never (or always) collide
-  /// (MoveIt setup assistant style). 0 disables the sampling.
+  /// (MoveIt setup assistant style). 0 disables the sampling; so does a robot whose config says
+  /// `acm: conservative` (RobotModel::acmMode()).
   int acm_samples = 5000;
   /// Seed of the ACM sampling stream.
   std::uint64_t acm_seed = 0;

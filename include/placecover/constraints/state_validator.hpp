@@ -41,7 +41,7 @@ struct ValidatorSettings {
   double limit_tolerance = 1e-9;      ///< rad or m
   bool check_self = true;             ///< self-collision (needs a CollisionModel)
   bool check_environment = true;      ///< environment collision (needs a CollisionModel)
-  bool check_stability = true;        ///< skipped when the robot has no support polygon
+  bool check_stability = true;        ///< skipped without a support polygon or mass
   OrientationConstraint orientation;  ///< task orientation (off by default)
 };
 

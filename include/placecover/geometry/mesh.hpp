@@ -29,7 +29,10 @@ struct TriangleMesh {
 };
 
 /// Loads every mesh of a file into one triangle mesh, in the file's frame, scaled per axis by
-/// @p scale. Collada (DAE) files are converted to metres and to z-up by their own unit/up tags.
+/// @p scale. Collada (DAE) files keep their authored basis (`<up_axis>` is ignored, as MoveIt and
+/// RViz do: URDF mesh data is meant in the link frame) and are converted to metres by their
+/// `<unit meter="...">`. A scale with a negative product (a mirror) flips every triangle's winding
+/// so that normals stay outward.
 /// @throws ParseError naming the file if it is missing, unreadable or holds no triangle.
 TriangleMesh loadMesh(const std::filesystem::path& path,
                       const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());

@@ -18,6 +18,10 @@ namespace placecover::io {
 struct TargetSurface {
   std::string name;
   geometry::TriangleMesh mesh;
+  /// The surface is solid: a box or mesh target (unless `obstacle: false`) or a rectangle with
+  /// `obstacle: true` was added to Scenario::environment under its name; a `part` target is an
+  /// environment item anyway.
+  bool obstacle = false;
 };
 
 /// Algorithm parameters (the paper's names; units in the comments).
@@ -32,6 +36,7 @@ struct AlgorithmSettings {
   double edge_time_limit = 1.0;            ///< s, per BiRRT edge
   int simplification_steps = 0;            ///< OMPL shortcutting effort (0: OMPL's default)
   int max_placements = 0;                  ///< 0: no limit
+  double coverage_target = 1.0;            ///< stop at this fraction of the points (1: all)
   std::uint64_t edge_max_samples = 20000;  ///< BiRRT sample budget per edge (0: time only)
   double edge_check_step = 0.01;           ///< rad or m: dense re-validation step of edge paths
   /// "paper": the published method bit for bit (map relation, greedy); "best" (default): the
@@ -59,6 +64,12 @@ struct ReachabilitySource {
   std::uint64_t samples = 1000000;
   int directions = 48;
   std::uint64_t seed = 0;
+  /// Which of resolution, samples, directions, seed the scenario gives explicitly (an explicit
+  /// map file must then have been built with that value).
+  bool resolution_given = false;
+  bool samples_given = false;
+  bool directions_given = false;
+  bool seed_given = false;
 };
 
 /// A loaded, validated scenario.
@@ -67,10 +78,11 @@ struct Scenario {
   std::filesystem::path file;
   std::filesystem::path robot_file;
   std::shared_ptr<const robot::RobotModel> robot;
-  std::vector<collision::EnvironmentMesh> environment;  ///< world frame
-  std::vector<TargetSurface> targets;                   ///< world frame
-  std::vector<Eigen::Isometry3d> explicit_poses;        ///< placements.poses
-  std::vector<placement::GroundRegion> regions;         ///< placements.grid
+  /// World frame: the `environment` items, then the solid targets (TargetSurface::obstacle).
+  std::vector<collision::EnvironmentMesh> environment;
+  std::vector<TargetSurface> targets;             ///< world frame
+  std::vector<Eigen::Isometry3d> explicit_poses;  ///< placements.poses
+  std::vector<placement::GroundRegion> regions;   ///< placements.grid
   coverage::TaskSettings task;
   AlgorithmSettings algorithm;
   ReachabilitySource reachability;

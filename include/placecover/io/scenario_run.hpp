@@ -57,6 +57,15 @@ placement::VerifiedPlanSettings verifiedSettings(const Scenario& scenario);
 /// pruning defaults (the CLI's --mode). @throws InvalidArgument for another name.
 void applyMode(Scenario& scenario, const std::string& mode);
 
+/// Why @p solution covers no target point (empty when it covers some): one line naming the phase
+/// that came up empty and its likely cause. Phases: "reachability relation" (no candidate pose
+/// reaches a point according to the map, or the reach bound), "verification" (mode best: the
+/// reach bound allows pairs but IK + validator found no valid configuration), "guard sampling"
+/// (points reachable, but IK + validator found no guard), "trajectory planning" (guards found,
+/// but no edge connected them to the transport configuration).
+std::string noCoverageReason(const PreparedScenario& prepared,
+                             const placement::Solution& solution);
+
 /// Runs Algorithm 1 on a prepared scenario: planCombined for the map relations (mode paper),
 /// planVerified for the verified relation (mode best).
 placement::Solution runPlanner(const PreparedScenario& prepared,

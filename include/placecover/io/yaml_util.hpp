@@ -52,6 +52,13 @@ class YamlNode {
   Eigen::Vector3d getVector3(const std::string& key, const Eigen::Vector3d& fallback) const;
 
   [[noreturn]] void fail(const std::string& what) const;
+  /// Logs a warning "FILE: key 'PATH': WHAT" through the logging facade; reading goes on.
+  void warn(const std::string& what) const;
+  /// Warns when angle @p value_rad (read from this node, rad) exceeds 2 pi in magnitude, which
+  /// looks like degrees given by mistake.
+  void warnIfDegrees(double value_rad) const;
+  /// getVector3(key, 0) for roll-pitch-yaw angles (rad), with warnIfDegrees on each component.
+  Eigen::Vector3d getRpy(const std::string& key) const;
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }
   /// The directory of the file, to resolve relative paths.

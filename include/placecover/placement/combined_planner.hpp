@@ -39,11 +39,16 @@ struct CombinedSettings {
   RelationSettings relation;
   std::uint64_t seed = 1;
   int max_placements = 0;  ///< stop after this many partial solutions (0: no limit)
+  /// Stop once this fraction of the target points is covered (1: all that can be covered).
+  double coverage_target = 1.0;
 };
 
 /// The context of planning candidate @p pose_index of @p problem (its stream is the pose index).
 coverage::PlacementContext placementContext(const CombinedProblem& problem,
                                             const CombinedSettings& settings, int pose_index);
+
+/// True when @p covered of @p points meet settings.coverage_target (always false at 1).
+bool targetReached(const CombinedSettings& settings, std::size_t covered, std::size_t points);
 
 /// One base placement and its coverage trajectory.
 struct PartialSolution {
@@ -66,8 +71,8 @@ struct SelectionReport {
   std::size_t poses_touched = 0;    ///< poses with at least one checked pair
   int greedy_placements = -1;       ///< size of the greedy cover of the verified relation
   std::string improve = "none";     ///< none | ilp
-  double selection_s = 0.0;        ///< wall time of choosing the placements (s, incl. the
-                                   ///< verification it triggered and CBC)
+  double selection_s = 0.0;         ///< wall time of choosing the placements (s, incl. the
+                                    ///< verification it triggered and CBC)
   double verification_s = 0.0;      ///< wall time of the pair checks (s)
   int pruned_placements = 0;        ///< redundant partial solutions dropped after planning
   int ilp_placements = -1;          ///< placements of the ILP cover (selector ilp; -1: not run)
@@ -82,6 +87,11 @@ struct Solution {
   std::size_t target_count = 0;
   std::vector<int> initial_counts;   ///< |R(p)| for every candidate of G before planning
   std::size_t poses_considered = 0;  ///< greedy iterations (including ones covering nothing)
+  /// Totals over every coverage planning call, also those that covered nothing (to tell which
+  /// phase came up empty).
+  std::size_t poses_planned = 0;  ///< planCoverage calls
+  std::size_t guards_found = 0;   ///< sum of CoveragePlan::selected_guards
+  std::size_t edges_solved = 0;   ///< sum of CoveragePlan::edges_solved
   double reachability_s = 0.0;
   double guard_sampling_s = 0.0;
   double trajectory_planning_s = 0.0;

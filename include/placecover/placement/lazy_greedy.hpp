@@ -47,7 +47,9 @@ class LazyGreedy {
 };
 
 /// The greedy cover of @p remaining by lazy greedy: picks poses (and subtracts their coverable
-/// points) until no pose covers a remaining point; pose indices in pick order.
-std::vector<int> lazyGreedyCover(VerifiedRelation& relation, Bitset remaining);
+/// points) until no pose covers a remaining point, or until at most @p stop_at points remain;
+/// pose indices in pick order.
+std::vector<int> lazyGreedyCover(VerifiedRelation& relation, Bitset remaining,
+                                 std::size_t stop_at = 0);
 
 }  // namespace placecover::placement

@@ -35,6 +35,15 @@ struct Inertial {
   Eigen::Vector3d p_LC = Eigen::Vector3d::Zero();  ///< centre of mass in the link frame (m)
 };
 
+/// How the collision model builds the allowed-collision matrix (robot config key `acm`).
+enum class AcmMode {
+  /// Default: besides the structural and SRDF pairs, drop the pairs never (or always) seen
+  /// colliding in random samples of the planning joints (CollisionSettings::acm_samples).
+  kSampled,
+  /// Check every pair that is not adjacent, rigid, static or disabled by the SRDF: no sampling.
+  kConservative,
+};
+
 /// A rigid body of the tree.
 struct Link {
   std::string name;
@@ -104,7 +113,8 @@ struct RobotDescription {
   double payload_mass = 0.0;
   std::string payload_link;
   Eigen::Vector3d payload_p_LC = Eigen::Vector3d::Zero();
-  std::string source;  ///< file the description came from, for error messages
+  AcmMode acm_mode = AcmMode::kSampled;  ///< how the ACM is built (robot config `acm`)
+  std::string source;                    ///< file the description came from, for error messages
 };
 
 /// Immutable, shareable robot model. Link order is topological (parent before child); the
@@ -171,9 +181,12 @@ class RobotModel {
   double totalMass() const { return total_mass_; }
   /// File the model was loaded from ("" when built in code).
   const std::string& source() const { return source_; }
+  /// How the collision model builds the allowed-collision matrix.
+  AcmMode acmMode() const { return acm_mode_; }
 
   /// Stable hash of everything the kinematics and geometry depend on: tree, origins, axes,
-  /// limits, planning joints, locked values, couplings, tool frame, collision shapes.
+  /// limits, planning joints, locked values, couplings, tool frame, collision shapes (for a mesh:
+  /// the bytes of its file, so an edited mesh gets a new hash and no stale cache).
   std::uint64_t hash() const { return hash_; }
 
  private:
@@ -199,6 +212,7 @@ class RobotModel {
   double margin_ = 0.0;
   Payload payload_;
   double total_mass_ = 0.0;
+  AcmMode acm_mode_ = AcmMode::kSampled;
   std::uint64_t hash_ = 0;
 };
 
