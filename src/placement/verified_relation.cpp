@@ -60,6 +60,13 @@ ReachBound::ReachBound(const reachability::ReachabilityMap& map, int dilation) {
     cells_ = std::move(out);
   }
   filled_ = static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), std::uint8_t{1}));
+  for (int corner = 0; corner < 8; ++corner) {
+    Eigen::Vector3d c;
+    for (int a = 0; a < 3; ++a) {
+      c[a] = resolution_ * (min_key_[a] + ((corner >> a & 1) != 0 ? dims_[a] : 0));
+    }
+    radius_ = std::max(radius_, c.norm());
+  }
 }
 
 bool ReachBound::mayReach(const Eigen::Vector3d& p_B) const {
@@ -111,9 +118,15 @@ VerifiedRelation::VerifiedRelation(std::shared_ptr<const constraints::StateValid
       pool_(std::make_unique<Pool>(*validator_, settings.ik)) {
   Stopwatch sw;
   const ReachBound reach(map, settings.reach_dilation);
+  // Only points within the bound's radius (plus the standoff) of a pose can pass it.
+  const double radius = reach.radius() + task_.standoff + 1e-9;
+  tbb::enumerable_thread_specific<std::vector<int>> near;
   tbb::parallel_for(std::size_t{0}, G.size(), [&](std::size_t g) {
     const Eigen::Isometry3d X_BW = G[g].inverse();
-    for (std::size_t t = 0; t < T_.size(); ++t) {
+    std::vector<int>& ids = near.local();
+    T_.index.radiusSearch(G[g].translation(), radius, ids);
+    for (int id : ids) {
+      const auto t = static_cast<std::size_t>(id);
       if (reach.mayReach(X_BW * (T_.p_W[t] + task_.standoff * T_.n_W[t]))) bound_[g].set(t);
     }
   });

@@ -74,6 +74,29 @@ TEST_F(Verified, BoundHoldsEveryPairTheIkCanCoverAndTheRelationEveryDirectPair) 
   EXPECT_GT(direct, 100U);
 }
 
+TEST_F(Verified, BoundSetsEqualTheReachTestOverEveryPair) {
+  const auto& p = *prepared_;
+  const VerifiedRelation rel = relation();
+  const ReachBound reach(*p.map, VerifySettings{}.reach_dilation);
+  const double standoff = p.scenario.task.standoff;
+  std::size_t n = 0;
+  for (std::size_t g = 0; g < rel.size(); ++g) {
+    Bitset brute(p.targets->size());
+    const Eigen::Isometry3d X_BW = p.G[g].inverse();
+    for (std::size_t t = 0; t < p.targets->size(); ++t) {
+      const Eigen::Vector3d p_B = X_BW * (p.targets->p_W[t] + standoff * p.targets->n_W[t]);
+      if (reach.mayReach(p_B)) {
+        brute.set(t);
+        EXPECT_LE(p_B.norm(), reach.radius());
+      }
+    }
+    EXPECT_EQ(rel.bound(g), brute) << "pose " << g;
+    n += brute.count();
+  }
+  EXPECT_GT(n, 0U);
+  EXPECT_FALSE(reach.mayReach(Eigen::Vector3d(reach.radius() + 0.01, 0, 0)));
+}
+
 TEST_F(Verified, EveryCoverablePointHasAValidConfigurationWithinTheRadius) {
   const auto& p = *prepared_;
   VerifiedRelation rel = relation();

@@ -32,6 +32,8 @@ class ReachBound {
   bool mayReach(const Eigen::Vector3d& p_B) const;
   /// Voxels of the dilated set.
   std::size_t numFilled() const { return filled_; }
+  /// Distance from the base origin beyond which mayReach is always false (m).
+  double radius() const { return radius_; }
 
  private:
   double resolution_ = 1.0;
@@ -39,6 +41,7 @@ class ReachBound {
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
   std::vector<std::uint8_t> cells_;
   std::size_t filled_ = 0;
+  double radius_ = 0.0;
 };
 
 /// Settings of the verified relation.
