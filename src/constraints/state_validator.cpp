@@ -59,8 +59,8 @@ StateValidator::StateValidator(std::shared_ptr<const robot::RobotModel> robot,
     direction_B_ = o.direction_B.normalized();
   }
   // A massless robot (no URDF inertials) has no centre of mass to check.
-  check_stability_ = settings_.check_stability && !robot_->supportPolygon().empty() &&
-                     robot_->totalMass() > 0.0;
+  check_stability_ =
+      settings_.check_stability && !robot_->supportPolygon().empty() && robot_->totalMass() > 0.0;
 }
 
 bool StateValidator::withinLimits(const Eigen::VectorXd& q, Eigen::VectorXd& q_full) const {

@@ -26,8 +26,9 @@ std::vector<Guard> pruneGuards(std::vector<Guard> guards) {
   std::vector<int> count;  // guards covering each point
   for (const Guard& g : guards) {
     for (int t : g.covered) {
-      if (static_cast<std::size_t>(t) >= count.size())
+      if (static_cast<std::size_t>(t) >= count.size()) {
         count.resize(static_cast<std::size_t>(t) + 1, 0);
+      }
       ++count[static_cast<std::size_t>(t)];
     }
   }
@@ -46,8 +47,9 @@ std::vector<Guard> pruneGuards(std::vector<Guard> guards) {
     }
     if (drop < 0) break;
     keep[static_cast<std::size_t>(drop)] = 0;
-    for (int t : guards[static_cast<std::size_t>(drop)].covered)
+    for (int t : guards[static_cast<std::size_t>(drop)].covered) {
       --count[static_cast<std::size_t>(t)];
+    }
   }
   std::vector<Guard> out;
   for (std::size_t k = 0; k < guards.size(); ++k) {

@@ -47,8 +47,9 @@ std::vector<int> tourWalk(int n, const Cost& cost, const TourSolver& tour) {
   Eigen::MatrixXd local = Eigen::MatrixXd::Constant(m, m, kInf);
   for (Eigen::Index a = 0; a < m; ++a) {
     for (Eigen::Index b = 0; b < m; ++b) {
-      if (a != b)
+      if (a != b) {
         local(a, b) = cost(nodes[static_cast<std::size_t>(a)], nodes[static_cast<std::size_t>(b)]);
+      }
     }
   }
   Eigen::MatrixXi next;
@@ -116,7 +117,7 @@ std::vector<int> LazyEdgeStrategy::walk(const PlacementContext& ctx, GuardGraph&
   std::vector<Eigen::Vector3d> p_B;
   for (int v = 0; v < graph.size(); ++v) {
     robot::toolForwardKinematics(model, data, graph.config(v));
-    p_B.push_back(data.X_BT.translation());
+    p_B.emplace_back(data.X_BT.translation());
   }
   const auto cost = [&](int a, int b) {
     switch (graph.state(a, b)) {

@@ -82,7 +82,8 @@ std::string encode(std::uint64_t key, const CachedRelation& r, std::size_t n_poi
 std::optional<CachedRelation> decode(const std::string& in, std::uint64_t key, std::size_t n_poses,
                                      std::size_t n_points) {
   const std::size_t words = (n_points + 63) / 64;
-  const std::size_t expected = sizeof(kMagic) + 8 * 4 + n_poses * words * 8 + 8;
+  constexpr std::size_t kHeader = sizeof(kMagic) + std::size_t{8} * 4;
+  const std::size_t expected = kHeader + n_poses * words * 8 + 8;
   if (in.size() != expected || std::memcmp(in.data(), kMagic, sizeof(kMagic)) != 0) return {};
   auto get = [&](std::size_t offset) {
     std::uint64_t v = 0;
@@ -95,7 +96,7 @@ std::optional<CachedRelation> decode(const std::string& in, std::uint64_t key, s
   if (get(8) != key || get(16) != n_poses || get(24) != n_points) return {};
   CachedRelation r;
   r.bound_pairs = get(32);
-  std::size_t offset = sizeof(kMagic) + 8 * 4;
+  std::size_t offset = kHeader;
   std::vector<std::uint64_t> w(words);
   for (std::size_t g = 0; g < n_poses; ++g) {
     for (auto& x : w) {

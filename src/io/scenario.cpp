@@ -149,7 +149,7 @@ void readPlacements(const YamlNode& root, Scenario& s) {
 
 std::string oneOf(const YamlNode& n, const std::string& key, const std::string& fallback,
                   const std::vector<std::string>& names) {
-  const std::string v = n.getString(key, fallback);
+  std::string v = n.getString(key, fallback);
   if (std::find(names.begin(), names.end(), v) == names.end()) {
     std::string list;
     for (const auto& name : names) list += (list.empty() ? "" : " | ") + name;

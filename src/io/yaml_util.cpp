@@ -47,7 +47,7 @@ void YamlNode::warnIfDegrees(double value_rad) const {
 Eigen::Vector3d YamlNode::getRpy(const std::string& key) const {
   if (!has(key)) return Eigen::Vector3d::Zero();
   const YamlNode n = (*this)[key];
-  const Eigen::Vector3d rpy = n.asVector3();
+  Eigen::Vector3d rpy = n.asVector3();
   for (int i = 0; i < 3; ++i) {
     if (std::abs(rpy[i]) > 2.0 * std::numbers::pi + 1e-9) {
       n.warnIfDegrees(rpy[i]);

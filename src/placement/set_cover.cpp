@@ -155,8 +155,9 @@ CbcOutcome runCbc(const std::vector<Bitset>& sets, const std::vector<int>& cols,
   std::vector<double> start_solution(ncols, 0.0);
   {
     std::vector<int> col_of(sets.size(), -1);
-    for (std::size_t j = 0; j < nx; ++j)
+    for (std::size_t j = 0; j < nx; ++j) {
       col_of[static_cast<std::size_t>(cols[j])] = static_cast<int>(j);
+    }
     for (int s : greedy) {
       start_solution[static_cast<std::size_t>(col_of[static_cast<std::size_t>(s)])] = 1.0;
       if (!partial) continue;

@@ -26,7 +26,7 @@ ReachBound::ReachBound(const reachability::ReachabilityMap& map, int dilation) {
   dims_ = grid.dims + Eigen::Vector3i::Constant(2 * dilation);
   const auto& codes = map.positionCodes();
   if (codes.empty()) return;
-  const std::size_t nx = static_cast<std::size_t>(dims_.x());
+  const auto nx = static_cast<std::size_t>(dims_.x());
   const std::size_t nxy = nx * static_cast<std::size_t>(dims_.y());
   cells_.assign(nxy * static_cast<std::size_t>(dims_.z()), 0);
   // Separable max filter: mark reached voxels, then dilate along x, y and z in turn.

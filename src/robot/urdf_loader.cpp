@@ -168,9 +168,13 @@ std::string originOwner(const tinyxml2::XMLElement& origin) {
     const std::string tag = e->Name();
     const char* name = e->Attribute("name");
     if ((tag == "joint" || tag == "link") && name != nullptr) {
-      return tag + " '" + name + "'" + where;
+      std::string out = tag;
+      out.append(" '").append(name).append("'").append(where);
+      return out;
     }
-    where = " <" + tag + ">" + where;
+    std::string outer = " <";
+    outer.append(tag).append(">").append(where);
+    where = std::move(outer);
   }
   return where.empty() ? std::string("<robot>") : where.substr(1);
 }

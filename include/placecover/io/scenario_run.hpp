@@ -63,8 +63,7 @@ void applyMode(Scenario& scenario, const std::string& mode);
 /// reach bound allows pairs but IK + validator found no valid configuration), "guard sampling"
 /// (points reachable, but IK + validator found no guard), "trajectory planning" (guards found,
 /// but no edge connected them to the transport configuration).
-std::string noCoverageReason(const PreparedScenario& prepared,
-                             const placement::Solution& solution);
+std::string noCoverageReason(const PreparedScenario& prepared, const placement::Solution& solution);
 
 /// Runs Algorithm 1 on a prepared scenario: planCombined for the map relations (mode paper),
 /// planVerified for the verified relation (mode best).
