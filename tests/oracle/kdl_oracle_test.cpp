@@ -604,16 +604,21 @@ TEST(KdlOracle, RobotConfigsMatchKdl) {
   }
   std::sort(configs.begin(), configs.end());
   if (configs.empty()) GTEST_SKIP() << "no robots/*/robot.yaml under " << sourceDir();
+  int checked = 0;
   for (const auto& cfg : configs) {
     SCOPED_TRACE(cfg.string());
-    const auto model = io::loadRobotConfig(cfg);
     const fs::path urdf_path =
         cfg.parent_path() / YAML::LoadFile(cfg.string())["urdf"].as<std::string>();
+    // Configs of the real models in ../shared/models (robots/fetch) need that folder.
+    if (!fs::is_regular_file(urdf_path)) continue;
+    const auto model = io::loadRobotConfig(cfg);
+    ++checked;
     const auto m = parseWithUrdfdom(readFile(urdf_path));
     const KDL::Tree tree = kdlTree(*m);
     expectWithinTolerance(compareWithKdl(*model, tree, modelValueFn(*model), 31),
                           cfg.parent_path().filename().string() + "/robot.yaml");
   }
+  EXPECT_GE(checked, 2) << "the bundled robots (humanoid, manlift) must always be checked";
 }
 
 }  // namespace

@@ -1,0 +1,130 @@
+// The bundled Fetch example (scenarios/fetch_table): a real mobile manipulator from the shared
+// models folder wipes a 1.6 m x 0.8 m table top. Skipped when the models folder is absent.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "../support/temp_dir.hpp"
+#include "../support/test_robots.hpp"
+#include "placecover/collision/collision_model.hpp"
+#include "placecover/core/error.hpp"
+#include "placecover/io/scenario_run.hpp"
+#include "placecover/io/solution_json.hpp"
+#include "placecover/motion/path.hpp"
+
+namespace placecover {
+namespace {
+
+const std::filesystem::path kSource(PLACECOVER_SOURCE_DIR);
+
+std::string readText(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Replaces the one occurrence of @p from in @p text by @p to (fails the test when absent).
+void replaceOnce(std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << "'" << from << "' not found";
+  text.replace(at, from.size(), to);
+}
+
+class FetchTable : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto models = testing::modelsDir();
+    std::error_code ec;
+    if (models.empty() || !std::filesystem::is_regular_file(models / "fetch" / "fetch.urdf", ec)) {
+      std::fprintf(stderr, "SKIPPED: Fetch model missing (set PLACECOVER_MODELS_DIR)\n");
+      GTEST_SKIP() << "models dir missing";
+    }
+    const auto cache = std::filesystem::temp_directory_path() / "placecover-test-cache";
+    ::setenv("PLACECOVER_CACHE_DIR", cache.c_str(), 0);
+    // The bundled files, with the model paths pointing at modelsDir() (which
+    // PLACECOVER_MODELS_DIR may move away from the sibling folder the files name).
+    std::string robot = readText(kSource / "robots/fetch/robot.yaml");
+    const std::string fetch = (models / "fetch").string() + "/";
+    replaceOnce(robot, "../../../shared/models/fetch/fetch.urdf", fetch + "fetch.urdf");
+    replaceOnce(robot, "../../../shared/models/fetch/fetch.srdf", fetch + "fetch.srdf");
+    const auto robot_file = dir_.write("robot.yaml", robot);
+    std::string scenario = readText(kSource / "scenarios/fetch_table/scenario.yaml");
+    replaceOnce(scenario, "robot: ../../robots/fetch/robot.yaml", "robot: " + robot_file.string());
+    scenario_file_ = dir_.write("scenario.yaml", scenario);
+  }
+
+  testing::TempDir dir_;
+  std::filesystem::path scenario_file_;
+};
+
+TEST_F(FetchTable, WipesTheWholeTableTopAndPassesAnIndependentRecheck) {
+  io::Scenario scenario = io::loadScenario(scenario_file_);
+  const std::uint64_t seed = scenario.seed;
+  const io::PreparedScenario p = io::prepareScenario(std::move(scenario), seed);
+  const placement::Solution sol = io::runPlanner(p, io::paperPlanners(p.scenario));
+  ASSERT_EQ(p.scenario.algorithm.mode, "best");
+  ASSERT_EQ(sol.target_count, p.targets->size());
+  EXPECT_EQ(sol.covered.size(), sol.target_count);
+  EXPECT_DOUBLE_EQ(sol.coverage(), 1.0);
+  EXPECT_GE(sol.partials.size(), 2U);  // one side of the table cannot reach the far edge
+  EXPECT_LE(sol.partials.size(), 4U);
+
+  const auto& model = p.validator->robot();
+  constraints::ValidatorData vd(*p.validator);
+  // The robot config keeps the sampled ACM (pairs never seen colliding are not checked): re-check
+  // with a validator that checks every pair the SRDF and the structure do not allow.
+  collision::CollisionSettings every_pair;
+  every_pair.acm_samples = 0;
+  const auto strict = std::make_shared<const constraints::StateValidator>(
+      p.scenario.robot, std::make_shared<const collision::CollisionModel>(
+                            p.scenario.robot, p.scenario.environment, every_pair));
+  ASSERT_GT(strict->collisionPtr()->checkedLinkPairs().size(),
+            p.collision->checkedLinkPairs().size());
+  constraints::ValidatorData strict_vd(*strict);
+  robot::RobotData rd(model);
+  const double delta = p.scenario.task.coverage_radius;
+  std::vector<char> covered(p.targets->size(), 0);
+  for (const auto& part : sol.partials) {
+    const auto& traj = part.plan.trajectory;
+    ASSERT_GE(traj.size(), 2U);
+    EXPECT_TRUE(traj.front().isApprox(model.transport(), 1e-12));
+    EXPECT_TRUE(traj.back().isApprox(model.transport(), 1e-12));
+    // Dense validity (limits, stability, self and table collision) of the whole trajectory.
+    EXPECT_TRUE(motion::validatePath(*p.validator, vd, traj, part.X_WB, 0.01));
+    EXPECT_TRUE(motion::validatePath(*strict, strict_vd, traj, part.X_WB, 0.01));
+    EXPECT_NEAR(motion::toolPathLength(model, rd, traj, 0.02), part.plan.path_length_m,
+                0.02 * part.plan.path_length_m + 1e-6);
+    for (const auto& g : part.plan.guards) {
+      EXPECT_TRUE(p.validator->isValid(vd, g.q, part.X_WB));
+      robot::toolForwardKinematics(model, rd, g.q);
+      const Eigen::Vector3d focus =
+          coverage::toolFocus(model, rd, part.X_WB, p.scenario.task.standoff);
+      EXPECT_LT((focus - g.p_W).norm(), 1e-9);
+      for (int t : g.covered) {
+        EXPECT_LT((p.targets->p_W[static_cast<std::size_t>(t)] - focus).norm(), delta);
+        covered[static_cast<std::size_t>(t)] = 1;
+      }
+      bool visited = false;
+      for (const auto& q : traj) visited = visited || q.isApprox(g.q, 1e-12);
+      EXPECT_TRUE(visited);
+    }
+  }
+  std::size_t n = 0;
+  for (char c : covered) n += c ? 1 : 0;
+  EXPECT_EQ(n, p.targets->size());  // coverage recomputed from the guards alone
+  EXPECT_EQ(n, sol.covered.size());
+  const auto doc = io::solutionToJson(p, sol);
+  EXPECT_EQ(doc["metrics"]["covered_points"].template get<std::size_t>(), n);
+  std::printf("fetch_table: %zu placements, %zu guards, path %.2f m, %.1f s (map %.1f s, %s)\n",
+              sol.partials.size(), doc["metrics"]["guards"].template get<std::size_t>(),
+              sol.pathLength(), doc["metrics"]["runtime_s"]["total"].template get<double>(),
+              p.map_seconds, p.map_from_cache ? "cached" : "built");
+}
+
+}  // namespace
+}  // namespace placecover
