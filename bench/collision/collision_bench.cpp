@@ -142,8 +142,10 @@ void environmentCollision(benchmark::State& state, const Scenario* s) {
   state.counters["colliding"] = static_cast<double>(hits) / static_cast<double>(i);
 }
 
-void validity(benchmark::State& state, const Scenario* s) {
-  const pc::constraints::StateValidator v(s->robot, s->wall);
+void validity(benchmark::State& state, const Scenario* s, double clearance) {
+  pc::constraints::ValidatorSettings settings;
+  settings.environment_clearance = clearance;  // 0: contact only (no distance query)
+  const pc::constraints::StateValidator v(s->robot, s->wall, settings);
   pc::constraints::ValidatorData data(v);
   std::size_t i = 0, valid = 0;
   for (auto _ : state) {
@@ -189,7 +191,9 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("FkSelfCollision/" + s.name).c_str(), selfCollision, p);
     benchmark::RegisterBenchmark(("FkWall100kCollision/" + s.name).c_str(), environmentCollision,
                                  p);
-    benchmark::RegisterBenchmark(("Validity/" + s.name).c_str(), validity, p);
+    benchmark::RegisterBenchmark(("Validity/" + s.name).c_str(), validity, p, 0.0);
+    benchmark::RegisterBenchmark(("ValidityClearance1cm/" + s.name).c_str(), validity, p, 0.01);
+    benchmark::RegisterBenchmark(("ValidityClearance10cm/" + s.name).c_str(), validity, p, 0.1);
     benchmark::RegisterBenchmark(("FkWall100kDistance/" + s.name).c_str(), environmentDistance, p)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BuildModelAcm5000/" + s.name).c_str(), buildModel, p)

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -118,6 +120,26 @@ bool envDistanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, v
   return d <= 0.0;
 }
 
+struct EnvWithin {
+  CollisionData::Impl* data = nullptr;
+  const fcl::CollisionObjectd* robot = nullptr;
+  double clearance = 0.0;
+  const fcl::CollisionObjectd* hit = nullptr;
+  double distance = 0.0;
+};
+
+// Broadphase collide over the inflated robot AABB: every candidate pair gets a distance query;
+// true (stop) at the first pair closer than the clearance.
+bool envWithinCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
+  auto* c = static_cast<EnvWithin*>(cdata);
+  c->data->distance_result.clear();
+  const double d = fcl::distance(o1, o2, c->data->distance_request, c->data->distance_result);
+  if (!(d < c->clearance)) return false;  // FCL reports -1 for intersecting pairs: closer
+  c->hit = (o1 == c->robot) ? o2 : o1;
+  c->distance = std::max(0.0, d);
+  return true;
+}
+
 }  // namespace
 
 bool selfCollision(const CollisionModel& model, CollisionData& data,
@@ -160,6 +182,38 @@ bool environmentCollision(const CollisionModel& model, CollisionData& data,
     }
   }
   return false;
+}
+
+bool environmentWithin(const CollisionModel& model, CollisionData& data,
+                       const robot::RobotData& robot_data, const Eigen::Isometry3d& X_WB,
+                       double clearance, CollisionReport* report) {
+  CollisionData::Impl& d = checkedData(model, data, robot_data, "environmentWithin");
+  if (!(clearance > 0.0) || !std::isfinite(clearance)) {
+    throw InvalidArgument("environmentWithin: expected a finite clearance > 0, got " +
+                          std::to_string(clearance));
+  }
+  const CollisionModel::Environment& env = model.environment();
+  if (env.objects.empty() || env.checked_shapes.empty()) return false;
+  const CollisionModel::Robot& robot = model.robotGeometry();
+  updatePoses(robot, d, robot_data, X_WB);
+  bool within = false;
+  for (int s : env.checked_shapes) {
+    RobotObject& obj = d.objects[static_cast<std::size_t>(s)];
+    obj.inflateAabb(clearance);
+    EnvWithin c{&d, &obj, clearance, nullptr, 0.0};
+    env.manager->collide(&obj, &c, &envWithinCallback);
+    obj.setPose(obj.getTransform(), robot.shapes[static_cast<std::size_t>(s)]);  // tight AABB
+    if (c.hit != nullptr) {
+      if (report != nullptr) {
+        report->first = linkName(model, s);
+        report->second = envName(env, c.hit);
+        report->distance = c.distance;
+      }
+      within = true;
+      break;
+    }
+  }
+  return within;
 }
 
 double environmentDistance(const CollisionModel& model, CollisionData& data,

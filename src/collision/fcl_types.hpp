@@ -59,6 +59,12 @@ class RobotObject : public fcl::CollisionObjectd {
     aabb.min_ = c - h;
     aabb.max_ = c + h;
   }
+  /// Grows the AABB by @p margin (m) on every side (reset by the next setPose).
+  void inflateAabb(double margin) {
+    const Eigen::Vector3d m = Eigen::Vector3d::Constant(margin);
+    aabb.min_ -= m;
+    aabb.max_ += m;
+  }
 };
 
 /// Per-thread scratch.

@@ -24,6 +24,8 @@ const char* toString(Validity v) {
       return "unstable";
     case Validity::kOrientation:
       return "orientation";
+    case Validity::kClearance:
+      return "clearance";
   }
   return "unknown";
 }
@@ -46,6 +48,11 @@ StateValidator::StateValidator(std::shared_ptr<const robot::RobotModel> robot,
       collision_->robot().hash() != robot_->hash()) {
     throw InvalidArgument("StateValidator: the CollisionModel is for robot '" +
                           collision_->robot().name() + "', not '" + robot_->name() + "'");
+  }
+  if (!(settings_.environment_clearance >= 0.0) ||
+      !std::isfinite(settings_.environment_clearance)) {
+    throw InvalidArgument("StateValidator: expected a finite environment_clearance >= 0, got " +
+                          std::to_string(settings_.environment_clearance));
   }
   const OrientationConstraint& o = settings_.orientation;
   if (o.enabled) {
@@ -105,6 +112,11 @@ Validity StateValidator::check(ValidatorData& data, const Eigen::VectorXd& q,
   if (settings_.check_environment &&
       collision::environmentCollision(*collision_, data.collision, data.robot, X_WB, report)) {
     return Validity::kEnvironmentCollision;
+  }
+  if (settings_.check_environment && settings_.environment_clearance > 0.0 &&
+      collision::environmentWithin(*collision_, data.collision, data.robot, X_WB,
+                                   settings_.environment_clearance, report)) {
+    return Validity::kClearance;
   }
   return Validity::kValid;
 }

@@ -44,6 +44,7 @@ std::uint64_t relationKey(const PreparedScenario& p, const placement::VerifySett
   h.value(task.coverage_radius);
   h.value(task.normal_tolerance);
   h.value(task.standoff);
+  if (task.clearance > 0.0) h.value(task.clearance);  // keeps the keys of clearance-0 caches
   h.value(vs.reach_dilation);
   h.value(vs.ik.max_attempts);
   h.value(vs.ik.max_iterations);

@@ -47,6 +47,40 @@ void warnAboutModel(const robot::RobotModel& m, const std::string& file) {
               "payload");
   }
 }
+// `tool.geometry`: one box, cylinder or sphere, posed by xyz/rpy in the tool frame.
+robot::Shape readToolGeometry(const YamlNode& g) {
+  if (!g.isMap()) g.fail("expected a mapping with one of 'box', 'cylinder' or 'sphere'");
+  g.allowOnly({"box", "cylinder", "sphere", "xyz", "rpy"});
+  const int kinds =
+      (g.has("box") ? 1 : 0) + (g.has("cylinder") ? 1 : 0) + (g.has("sphere") ? 1 : 0);
+  if (kinds != 1) g.fail("needs exactly one of 'box', 'cylinder' or 'sphere'");
+  robot::Shape shape;
+  const auto positiveValue = [](const YamlNode& n, const std::string& key) {
+    const double v = n[key].asDouble();
+    if (!(v > 0.0)) n[key].fail("must be > 0, got " + std::to_string(v));
+    return v;
+  };
+  if (g.has("box")) {
+    const YamlNode b = g["box"];
+    b.allowOnly({"size"});
+    shape.type = robot::ShapeType::kBox;
+    shape.size = b["size"].asVector3();
+    if ((shape.size.array() <= 0.0).any()) b["size"].fail("every extent must be > 0");
+  } else if (g.has("cylinder")) {
+    const YamlNode c = g["cylinder"];
+    c.allowOnly({"radius", "length"});
+    shape.type = robot::ShapeType::kCylinder;
+    shape.size = Eigen::Vector3d(positiveValue(c, "radius"), positiveValue(c, "length"), 0.0);
+  } else {
+    const YamlNode sp = g["sphere"];
+    sp.allowOnly({"radius"});
+    shape.type = robot::ShapeType::kSphere;
+    shape.size = Eigen::Vector3d(positiveValue(sp, "radius"), 0.0, 0.0);
+  }
+  shape.X_LS =
+      geometry::poseFromXyzRpy(g.getVector3("xyz", Eigen::Vector3d::Zero()), g.getRpy("rpy"));
+  return shape;  // X_LS in the tool frame here; the caller puts it in the link frame
+}
 }  // namespace
 
 std::shared_ptr<const robot::RobotModel> loadRobotConfig(const std::filesystem::path& path) {
@@ -68,11 +102,20 @@ std::shared_ptr<const robot::RobotModel> loadRobotConfig(const std::filesystem::
   d.base_link = root["base_link"].asString();
 
   const YamlNode tool = root["tool"];
-  tool.allowOnly({"link", "xyz", "rpy", "axis"});
+  tool.allowOnly({"link", "xyz", "rpy", "axis", "geometry"});
   d.tool_link = tool["link"].asString();
   d.X_LT =
       geometry::poseFromXyzRpy(tool.getVector3("xyz", Eigen::Vector3d::Zero()), tool.getRpy("rpy"));
   d.tool_axis_T = tool.getVector3("axis", Eigen::Vector3d::UnitZ());
+  if (tool.has("geometry")) {
+    // An extra collision shape of the tool link (so the ACM, the environment checks and the
+    // robot hash treat it as link geometry). An unknown link is reported by RobotModel.
+    robot::Shape shape = readToolGeometry(tool["geometry"]);
+    shape.X_LS = d.X_LT * shape.X_LS;
+    for (auto& link : d.links) {
+      if (link.name == d.tool_link) link.collisions.push_back(shape);
+    }
+  }
 
   const YamlNode planning = root["planning_joints"];
   d.planning_joints = planning.asStringList();

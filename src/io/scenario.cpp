@@ -202,7 +202,7 @@ void readStrategy(const YamlNode& a, AlgorithmSettings& al) {
 void readSettings(const YamlNode& root, Scenario& s) {
   if (root.has("task")) {
     const YamlNode t = root["task"];
-    t.allowOnly({"coverage_radius", "normal_tolerance", "standoff"});
+    t.allowOnly({"coverage_radius", "normal_tolerance", "standoff", "clearance"});
     s.task.coverage_radius = positive(t, "coverage_radius", s.task.coverage_radius);
     s.task.normal_tolerance = positive(t, "normal_tolerance", s.task.normal_tolerance);
     if (s.task.normal_tolerance > std::numbers::pi) {
@@ -210,6 +210,10 @@ void readSettings(const YamlNode& root, Scenario& s) {
     }
     s.task.standoff = t.getDouble("standoff", s.task.standoff);
     if (s.task.standoff < 0) t["standoff"].fail("must be >= 0");
+    s.task.clearance = t.getDouble("clearance", s.task.clearance);  // finite (asDouble)
+    if (!(s.task.clearance >= 0.0)) {
+      t["clearance"].fail("must be >= 0, got " + std::to_string(s.task.clearance));
+    }
   }
   if (root.has("algorithm")) {
     const YamlNode a = root["algorithm"];

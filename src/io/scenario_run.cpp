@@ -86,6 +86,7 @@ PreparedScenario prepareScenario(Scenario scenario, std::uint64_t seed,
   const Scenario& s = p.scenario;
   p.collision = std::make_shared<const collision::CollisionModel>(s.robot, s.environment);
   constraints::ValidatorSettings vs;
+  vs.environment_clearance = s.task.clearance;
   p.validator = std::make_shared<const constraints::StateValidator>(s.robot, p.collision, vs);
 
   std::vector<Eigen::Isometry3d> poses = s.explicit_poses;

@@ -28,11 +28,13 @@ nlohmann::json pose(const Eigen::Isometry3d& X) {
 nlohmann::json configToJson(const Scenario& s) {
   const auto& a = s.algorithm;
   const auto& r = s.reachability;
+  nlohmann::json task = {{"coverage_radius", s.task.coverage_radius},
+                         {"normal_tolerance", s.task.normal_tolerance},
+                         {"standoff", s.task.standoff}};
+  // Only when set: solutions without a clearance stay byte-identical to earlier versions.
+  if (s.task.clearance > 0.0) task["clearance"] = s.task.clearance;
   return {{"seed", s.seed},
-          {"task",
-           {{"coverage_radius", s.task.coverage_radius},
-            {"normal_tolerance", s.task.normal_tolerance},
-            {"standoff", s.task.standoff}}},
+          {"task", std::move(task)},
           {"algorithm",
            {{"mode", a.mode},
             {"selector", a.selector},

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "../collision/collision_fixtures.hpp"
 #include "placecover/constraints/stability.hpp"
@@ -174,6 +175,38 @@ TEST(Validator, SelfAndEnvironmentCollision) {
   EXPECT_EQ(v3.check(d3, q2(0, 2.6), kI), Validity::kValid);
   EXPECT_THROW(StateValidator(f.robot, nullptr), InvalidArgument);
   EXPECT_THROW(StateValidator(nullptr, f.coll), InvalidArgument);
+}
+
+TEST(Validator, ClearanceKeepsLinksAwayFromTheEnvironment) {
+  // The stretched arm (l2 ends at x = 1.2) stops 5 mm short of the cube's face (x = 1.205).
+  const Fixture f(columnArm(10.0), Eigen::Vector3d(1.255, 0.0, 1.0));
+  ValidatorSettings s;
+  for (const double clearance : {0.0, 0.004}) {
+    s.environment_clearance = clearance;
+    const StateValidator v(f.robot, f.coll, s);
+    ValidatorData data(v);
+    EXPECT_EQ(v.check(data, q2(0, 0), kI), Validity::kValid) << "clearance " << clearance;
+  }
+  s.environment_clearance = 0.01;
+  const StateValidator v(f.robot, f.coll, s);
+  ValidatorData data(v);
+  collision::CollisionReport report;
+  EXPECT_EQ(v.check(data, q2(0, 0), kI, &report), Validity::kClearance);
+  EXPECT_EQ(report.first, "l2");
+  EXPECT_EQ(report.second, "cube");
+  EXPECT_NEAR(report.distance, 0.005, 1e-6);
+  EXPECT_STREQ(toString(Validity::kClearance), "clearance");
+  // Contact is still reported as a collision, and far enough away the arm is valid again.
+  EXPECT_EQ(v.check(data, q2(0, 0), translation(0.05, 0, 0)), Validity::kEnvironmentCollision);
+  EXPECT_EQ(v.check(data, q2(0, 0), translation(-0.006, 0, 0)), Validity::kValid);
+  // Without environment checks the clearance is not checked either.
+  s.check_environment = false;
+  const StateValidator v_off(f.robot, f.coll, s);
+  EXPECT_EQ(v_off.check(data, q2(0, 0), kI), Validity::kValid);
+  for (const double bad : {-0.01, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    s.environment_clearance = bad;
+    EXPECT_THROW(StateValidator(f.robot, f.coll, s), InvalidArgument);
+  }
 }
 
 TEST(Validator, ChecksCheapestFirst) {

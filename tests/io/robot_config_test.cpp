@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "../support/temp_dir.hpp"
+#include "placecover/collision/collision.hpp"
 #include "placecover/core/error.hpp"
+#include "placecover/geometry/mesh.hpp"
 #include "placecover/robot/kinematics.hpp"
 
 namespace placecover::io {
@@ -295,6 +297,81 @@ TEST(RobotConfig, AcmMode) {
   const auto c = dir.write("c.yaml", std::string(kConfig) + "acm: fast\n");
   EXPECT_EQ(errorOf(c),
             c.string() + ": key 'acm': unknown name 'fast' (expected sampled | conservative)");
+}
+
+TEST(RobotConfig, ToolGeometryIsCollisionChecked) {
+  TempDir dir;
+  dir.write("two.urdf", urdf());
+  const auto plain = loadRobotConfig(dir.write("plain.yaml", kConfig));
+  std::string cfg = kConfig;
+  const std::string tool = "axis: [1, 0, 0]}";
+  // A 0.1 m cube centred 5 cm beyond the tool frame (x = 0.65 at q = 0).
+  cfg.replace(cfg.find(tool), tool.size(),
+              "axis: [1, 0, 0], geometry: {box: {size: [0.1, 0.1, 0.1]}, xyz: [0.05, 0, 0]}}");
+  const auto boxed = loadRobotConfig(dir.write("boxed.yaml", cfg));
+  EXPECT_NE(plain->hash(), boxed->hash());  // caches (ACM, maps) keep them apart
+  ASSERT_EQ(boxed->links()[2].collisions.size(), 1U);
+  EXPECT_NEAR(boxed->links()[2].collisions[0].X_LS.translation().x(), 0.15, 1e-12);
+
+  // An obstacle spanning x in [0.68, 0.78]: free for the bare robot, hit by the tool box.
+  collision::EnvironmentMesh wall{"wall", geometry::makeBox({0.1, 0.4, 0.4})};
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.73, 0, 0);
+  wall.mesh.transform(X);
+  collision::CollisionSettings settings;
+  settings.acm_samples = 0;
+  settings.use_cache = false;
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  for (const auto& [model, hits] : {std::pair{plain, false}, std::pair{boxed, true}}) {
+    const collision::CollisionModel cm(model, {wall}, settings);
+    collision::CollisionData cd(cm);
+    robot::RobotData rd(*model);
+    robot::forwardKinematics(*model, rd, Eigen::Vector2d(0.0, 0.0));
+    collision::CollisionReport report;
+    EXPECT_EQ(collision::environmentCollision(cm, cd, rd, I, &report), hits);
+    if (hits) {
+      EXPECT_EQ(report.first, "l2");
+    }
+    EXPECT_FALSE(collision::selfCollision(cm, cd, rd));
+  }
+
+  // Placed back onto the base (not adjacent to l2), the tool sphere collides with it.
+  cfg = kConfig;
+  cfg.replace(cfg.find(tool), tool.size(),
+              "axis: [1, 0, 0], geometry: {sphere: {radius: 0.05}, xyz: [-0.6, 0, 0]}}");
+  const auto back = loadRobotConfig(dir.write("back.yaml", cfg));
+  const collision::CollisionModel cm(back, {}, settings);
+  collision::CollisionData cd(cm);
+  robot::RobotData rd(*back);
+  robot::forwardKinematics(*back, rd, Eigen::Vector2d(0.0, 0.0));
+  collision::CollisionReport report;
+  EXPECT_TRUE(collision::selfCollision(cm, cd, rd, &report));
+  EXPECT_EQ(report.first, "base");
+  EXPECT_EQ(report.second, "l2");
+}
+
+TEST(RobotConfigErrors, BadToolGeometry) {
+  TempDir dir;
+  dir.write("two.urdf", urdf());
+  const std::string tool = "axis: [1, 0, 0]}";
+  int n = 0;
+  auto err = [&](const std::string& geometry) {
+    std::string cfg = kConfig;
+    cfg.replace(cfg.find(tool), tool.size(), "axis: [1, 0, 0], geometry: " + geometry + "}");
+    const auto c = dir.write("g" + std::to_string(n++) + ".yaml", cfg);
+    return errorOf(c).substr(c.string().size());
+  };
+  EXPECT_EQ(err("{box: {size: [0.1, -0.1, 0.1]}}"),
+            ": key 'tool.geometry.box.size': every extent must be > 0");
+  EXPECT_EQ(err("{cylinder: {radius: 0.1}}"),
+            ": missing required key 'tool.geometry.cylinder.length'");
+  EXPECT_EQ(err("{sphere: {radius: 0}}"),
+            ": key 'tool.geometry.sphere.radius': must be > 0, got 0.000000");
+  EXPECT_EQ(err("{cone: {radius: 1}}"), ": unknown key 'tool.geometry.cone'");
+  EXPECT_EQ(err("{xyz: [0, 0, 0]}"),
+            ": key 'tool.geometry': needs exactly one of 'box', 'cylinder' or 'sphere'");
+  EXPECT_EQ(err("box"),
+            ": key 'tool.geometry': expected a mapping with one of 'box', 'cylinder' or 'sphere'");
 }
 
 }  // namespace

@@ -41,6 +41,33 @@ TEST(Path, ValidatePathFindsTheObstacleBetweenValidWaypoints) {
                InvalidArgument);
 }
 
+TEST(Path, ValidatePathKeepsTheClearanceBetweenWaypoints) {
+  // The extended arm's last link ends at x = 1.79 (corners at radius 1.79025); a post's face at
+  // x = 1.797: sweeping j1 from -0.5 to 0.5 passes it ~6.8 mm away, the waypoints far from it.
+  auto robot = motion_testing::planarArm();
+  auto cm = std::make_shared<const collision::CollisionModel>(
+      robot,
+      std::vector<collision::EnvironmentMesh>{
+          motion_testing::boxObstacle("post", {0.1, 0.1, 0.3}, {1.847, 0, 0})},
+      motion_testing::testCollisionSettings());
+  const JointPath sweep = {Eigen::Vector3d(-0.5, 0.0, 0.0), Eigen::Vector3d(0.5, 0.0, 0.0)};
+  for (const double clearance : {0.0, 0.005, 0.01}) {
+    constraints::ValidatorSettings s;
+    s.environment_clearance = clearance;
+    const constraints::StateValidator v(robot, cm, s);
+    constraints::ValidatorData data(v);
+    EXPECT_TRUE(v.isValid(data, sweep[0], kIdentity));
+    EXPECT_TRUE(v.isValid(data, sweep[1], kIdentity));
+    EXPECT_EQ(validatePath(v, data, sweep, kIdentity, 0.01), clearance < 0.0068)
+        << "clearance " << clearance;
+    if (clearance > 0.0068) {
+      const long bad = firstInvalidSample(v, data, sweep, kIdentity, 0.01);
+      EXPECT_GT(bad, 0);
+      EXPECT_LT(bad, 50);  // before the middle (q1 = 0, sample 50) of the 100 sub-steps
+    }
+  }
+}
+
 TEST(Path, ToolPathLengthOfARotationIsTheArc) {
   auto robot = motion_testing::planarArm();
   robot::RobotData data(*robot);

@@ -161,6 +161,12 @@ TEST(ScenarioErrors, BadScenariosNameTheProblem) {
   EXPECT_EQ(err("d.yaml", base + "targets: [{rectangle: {size: [1, 1]}}]\n"
                                  "task: {coverage_radius: -1}\n"),
             ": key 'task.coverage_radius': must be > 0, got -1.000000");
+  EXPECT_EQ(err("d2.yaml", base + "targets: [{rectangle: {size: [1, 1]}}]\n"
+                                  "task: {clearance: -0.01}\n"),
+            ": key 'task.clearance': must be >= 0, got -0.010000");
+  EXPECT_EQ(err("d3.yaml", base + "targets: [{rectangle: {size: [1, 1]}}]\n"
+                                  "task: {clearance: .nan}\n"),
+            ": key 'task.clearance': expected a finite number, got '.nan'");
   EXPECT_EQ(
       err("e.yaml", "robot: missing.yaml\n"),
       ": key 'robot': robot config '" + (dir.path() / "missing.yaml").string() + "' not found");

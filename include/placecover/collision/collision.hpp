@@ -57,6 +57,16 @@ bool environmentCollision(const CollisionModel& model, CollisionData& data,
                           const robot::RobotData& robot_data, const Eigen::Isometry3d& X_WB,
                           CollisionReport* report = nullptr);
 
+/// True when a robot shape checked against the environment (as in environmentCollision) comes
+/// closer than @p clearance (m, > 0) to an environment object. Meant to run after
+/// environmentCollision found no contact: each shape's AABB is inflated by @p clearance for the
+/// broadphase, and only the environment objects whose AABBs it overlaps get an FCL distance
+/// query; stops at the first pair closer than @p clearance (fills @p report, optional, with that
+/// pair and its distance). False without environment.
+bool environmentWithin(const CollisionModel& model, CollisionData& data,
+                       const robot::RobotData& robot_data, const Eigen::Isometry3d& X_WB,
+                       double clearance, CollisionReport* report = nullptr);
+
 /// Minimum distance (m) between the robot shapes and the environment; 0 when touching or
 /// intersecting, +infinity without environment. Much slower than environmentCollision.
 double environmentDistance(const CollisionModel& model, CollisionData& data,

@@ -22,6 +22,7 @@ enum class Validity {
   kEnvironmentCollision,  ///< a robot link intersects the environment
   kUnstable,              ///< COM projection outside the shrunk support polygon
   kOrientation,           ///< tool axis outside the orientation cone
+  kClearance,             ///< a robot link is closer than the clearance to the environment
 };
 
 /// Lower-case name of @p v ("valid", "joint limits", "self collision", ...).
@@ -37,11 +38,15 @@ struct OrientationConstraint {
 
 /// What the validator checks (plain data).
 struct ValidatorSettings {
-  bool check_joint_limits = true;     ///< planning limits and coupled/locked URDF limits
-  double limit_tolerance = 1e-9;      ///< rad or m
-  bool check_self = true;             ///< self-collision (needs a CollisionModel)
-  bool check_environment = true;      ///< environment collision (needs a CollisionModel)
-  bool check_stability = true;        ///< skipped without a support polygon or mass
+  bool check_joint_limits = true;  ///< planning limits and coupled/locked URDF limits
+  double limit_tolerance = 1e-9;   ///< rad or m
+  bool check_self = true;          ///< self-collision (needs a CollisionModel)
+  bool check_environment = true;   ///< environment collision (needs a CollisionModel)
+  bool check_stability = true;     ///< skipped without a support polygon or mass
+  /// m, finite, >= 0 (scenario `task.clearance`): with check_environment, every robot shape
+  /// checked against the environment must be at least this far from it. 0 (default): contact
+  /// only, no distance query.
+  double environment_clearance = 0.0;
   OrientationConstraint orientation;  ///< task orientation (off by default)
 };
 
@@ -63,13 +68,14 @@ class StateValidator {
   /// @param robot the robot (not null)
   /// @param collision may be null only when check_self and check_environment are false
   /// @throws InvalidArgument for a null robot, a missing collision model, a collision model of
-  /// another robot or a zero orientation direction
+  /// another robot, a zero orientation direction or a negative or non-finite clearance
   StateValidator(std::shared_ptr<const robot::RobotModel> robot,
                  std::shared_ptr<const collision::CollisionModel> collision,
                  ValidatorSettings settings = {});
 
   /// Checks planning configuration @p q with the base at @p X_WB (world frame). Order: joint
-  /// limits, orientation, stability, self-collision, environment collision. Leaves the FK of
+  /// limits, orientation, stability, self-collision, environment collision, environment
+  /// clearance (only when environment_clearance > 0). Leaves the FK of
   /// @p q in data.robot (when the limits hold). Fills @p report (optional) on a collision.
   /// @throws InvalidArgument when q has the wrong size
   Validity check(ValidatorData& data, const Eigen::VectorXd& q, const Eigen::Isometry3d& X_WB,

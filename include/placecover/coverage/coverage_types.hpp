@@ -29,6 +29,9 @@ struct TaskSettings {
   double coverage_radius = 0.1;    ///< delta (m): a point is covered when the tool focus is closer
   double normal_tolerance = 0.35;  ///< rad: tool axis vs. the inward surface normal
   double standoff = 0.0;           ///< m: tool focus = tool origin + standoff * tool axis
+  /// m: minimum distance of the robot (and tool geometry) to the environment in every checked
+  /// configuration (the state validator's environment_clearance); 0: contact only
+  double clearance = 0.0;
 };
 
 /// A guard: a configuration whose tool focus covers some target points.
