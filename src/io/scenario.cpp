@@ -210,6 +210,7 @@ void readSettings(const YamlNode& root, Scenario& s) {
     }
     s.task.standoff = t.getDouble("standoff", s.task.standoff);
     if (s.task.standoff < 0) t["standoff"].fail("must be >= 0");
+    s.clearance_given = t.has("clearance");
     s.task.clearance = t.getDouble("clearance", s.task.clearance);  // finite (asDouble)
     if (!(s.task.clearance >= 0.0)) {
       t["clearance"].fail("must be >= 0, got " + std::to_string(s.task.clearance));
@@ -294,6 +295,7 @@ Scenario loadScenario(const std::filesystem::path& path) {
   readTargets(root, s);
   readPlacements(root, s);
   readSettings(root, s);
+  if (!s.clearance_given) s.task.clearance = s.algorithm.mode == "best" ? kBestModeClearance : 0.0;
   return s;
 }
 

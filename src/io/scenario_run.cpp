@@ -280,6 +280,7 @@ void applyMode(Scenario& s, const std::string& mode) {
   al.tour = paper ? "mst" : "exact_2opt";
   al.shortcut_cost = paper ? "joint" : "tool";
   al.prune_guards = !paper;
+  if (!s.clearance_given) s.task.clearance = paper ? 0.0 : kBestModeClearance;
 }
 
 }  // namespace placecover::io

@@ -251,6 +251,27 @@ TEST(PruneRedundant, DropsCoveredPartialSolutionsAndKeepsEveryPoint) {
   EXPECT_EQ(pruneRedundantPartials(sol, T, radius), 0);
 }
 
+TEST(ScenarioStrategy, ClearanceDefaultsToOneCentimetreInModeBestOnly) {
+  testing::TempDir dir;
+  const std::string robot = std::string(PLACECOVER_SOURCE_DIR) + "/robots/humanoid/robot.yaml";
+  const std::string base = "robot: " + robot +
+                           "\nplacements: {poses: [[0, -0.75, 0]]}\n"
+                           "targets: [{rectangle: {size: [1, 1]}}]\n";
+  io::Scenario best = io::loadScenario(dir.write("a.yaml", base));
+  EXPECT_EQ(best.task.clearance, io::kBestModeClearance);
+  io::applyMode(best, "paper");
+  EXPECT_EQ(best.task.clearance, 0.0);
+  io::applyMode(best, "best");
+  EXPECT_EQ(best.task.clearance, io::kBestModeClearance);
+  EXPECT_EQ(
+      io::loadScenario(dir.write("b.yaml", base + "algorithm: {mode: paper}\n")).task.clearance,
+      0.0);
+  io::Scenario given = io::loadScenario(dir.write("c.yaml", base + "task: {clearance: 0.002}\n"));
+  EXPECT_EQ(given.task.clearance, 0.002);
+  io::applyMode(given, "paper");
+  EXPECT_EQ(given.task.clearance, 0.002);
+}
+
 TEST(ScenarioStrategy, UnknownOrContradictoryNamesAreOneLineErrors) {
   testing::TempDir dir;
   const std::string robot = std::string(PLACECOVER_SOURCE_DIR) + "/robots/humanoid/robot.yaml";

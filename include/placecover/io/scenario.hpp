@@ -72,6 +72,9 @@ struct ReachabilitySource {
   bool seed_given = false;
 };
 
+/// Environment clearance (m) of mode best when the scenario sets no task.clearance.
+inline constexpr double kBestModeClearance = 0.01;
+
 /// A loaded, validated scenario.
 struct Scenario {
   std::string name;
@@ -84,6 +87,9 @@ struct Scenario {
   std::vector<Eigen::Isometry3d> explicit_poses;  ///< placements.poses
   std::vector<placement::GroundRegion> regions;   ///< placements.grid
   coverage::TaskSettings task;
+  /// task.clearance was given; otherwise it is the mode's default (kBestModeClearance in mode
+  /// best, 0 in mode paper, which had none).
+  bool clearance_given = false;
   AlgorithmSettings algorithm;
   ReachabilitySource reachability;
   std::uint64_t seed = 1;
