@@ -12,6 +12,17 @@ bool targetReached(const CombinedSettings& settings, std::size_t covered, std::s
              std::ceil(settings.coverage_target * static_cast<double>(points) - 1e-9);
 }
 
+void recordPartial(Solution& sol, PartialSolution part, Bitset& covered, double elapsed_s,
+                   const CombinedProgress& progress) {
+  for (int t : part.plan.covered) covered.set(static_cast<std::size_t>(t));
+  part.covered_total = covered.count();
+  part.elapsed_s = elapsed_s;
+  sol.partials.push_back(std::move(part));
+  sol.covered = covered.ids();
+  sol.total_s = elapsed_s;
+  if (progress) progress(sol);
+}
+
 coverage::PlacementContext placementContext(const CombinedProblem& problem,
                                             const CombinedSettings& settings, int pose_index) {
   coverage::PlacementContext ctx;
@@ -83,13 +94,7 @@ Solution planCombined(const CombinedProblem& problem, const CombinedSettings& se
       }
     }
     if (part.plan.covered.empty()) continue;
-    for (int t : part.plan.covered) covered.set(static_cast<std::size_t>(t));
-    part.covered_total = covered.count();
-    part.elapsed_s = total.seconds();
-    sol.partials.push_back(std::move(part));
-    sol.covered = covered.ids();
-    sol.total_s = total.seconds();
-    if (progress) progress(sol);
+    recordPartial(sol, std::move(part), covered, total.seconds(), progress);
   }
   sol.covered = covered.ids();
   sol.total_s = total.seconds();

@@ -155,14 +155,8 @@ Solution planVerified(const CombinedProblem& problem, const CombinedSettings& se
     part.plan = coverage::planCoverage(ctx, targets.ids(), planners);
     addPlanTotals(sol, part.plan);
     if (part.plan.covered.empty()) continue;
-    for (int t : part.plan.covered) covered.set(static_cast<std::size_t>(t));
+    recordPartial(sol, std::move(part), covered, total.seconds(), progress);
     remaining.subtract(covered);
-    part.covered_total = covered.count();
-    part.elapsed_s = total.seconds();
-    sol.partials.push_back(std::move(part));
-    sol.covered = covered.ids();
-    sol.total_s = total.seconds();
-    if (progress) progress(sol);
   }
   if (verified.prune_redundant) {
     sol.selection.pruned_placements = pruneRedundantPartials(sol, T, settings.task.coverage_radius);

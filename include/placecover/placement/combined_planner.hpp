@@ -118,6 +118,12 @@ struct Solution {
 /// Called after each partial solution (for progress reporting).
 using CombinedProgress = std::function<void(const Solution&)>;
 
+/// Appends @p part (which covered something) to @p sol: adds its points to @p covered, stamps
+/// covered_total and elapsed_s (@p elapsed_s, planner wall time), updates sol.covered and
+/// sol.total_s, and reports @p progress.
+void recordPartial(Solution& sol, PartialSolution part, Bitset& covered, double elapsed_s,
+                   const CombinedProgress& progress);
+
 /// Algorithm 1: R from the map (Alg. 2), then repeatedly plan the selected pose (Alg. 3/4),
 /// subtract the actually covered points from every R(p'), drop empty entries, until all points
 /// are covered or R is empty. Partial solutions that cover nothing are not recorded.
