@@ -25,16 +25,12 @@ int LazyGreedy::next(const Bitset& remaining) {
     heap_.pop_back();
     const auto g = static_cast<std::size_t>(top.pose);
     if (excluded_[g]) continue;
-    if (top.verified && top.stamp == round_) {
-      last_value_ = top.value;
-      return top.pose;
-    }
+    if (top.verified && top.stamp == round_) return top.pose;
     if (top.verified) {
       top.value = relation_.coverable(g).countAnd(remaining);
     } else if (top.stamp != round_) {
       top.value = relation_.bound(g).countAnd(remaining);
     } else {
-      ++evaluations_;
       top.value = relation_.verify(g).countAnd(remaining);
       top.verified = true;
     }
@@ -43,7 +39,6 @@ int LazyGreedy::next(const Bitset& remaining) {
     heap_.push_back(top);
     std::push_heap(heap_.begin(), heap_.end(), below);
   }
-  last_value_ = 0;
   return -1;
 }
 

@@ -22,6 +22,7 @@ ReachBound::ReachBound(const reachability::ReachabilityMap& map, int dilation) {
   }
   const auto& grid = map.grid();
   resolution_ = grid.resolution;
+  inv_resolution_ = 1.0 / grid.resolution;
   min_key_ = grid.min_key - Eigen::Vector3i::Constant(dilation);
   dims_ = grid.dims + Eigen::Vector3i::Constant(2 * dilation);
   const auto& codes = map.positionCodes();
@@ -59,7 +60,6 @@ ReachBound::ReachBound(const reachability::ReachabilityMap& map, int dilation) {
     }
     cells_ = std::move(out);
   }
-  filled_ = static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), std::uint8_t{1}));
   for (int corner = 0; corner < 8; ++corner) {
     Eigen::Vector3d c;
     for (int a = 0; a < 3; ++a) {
@@ -71,7 +71,7 @@ ReachBound::ReachBound(const reachability::ReachabilityMap& map, int dilation) {
 
 bool ReachBound::mayReach(const Eigen::Vector3d& p_B) const {
   if (cells_.empty()) return false;
-  const double inv = 1.0 / resolution_;
+  const double inv = inv_resolution_;
   const double fx = std::floor(p_B.x() * inv) - min_key_.x();
   const double fy = std::floor(p_B.y() * inv) - min_key_.y();
   const double fz = std::floor(p_B.z() * inv) - min_key_.z();

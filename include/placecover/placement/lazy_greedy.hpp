@@ -25,10 +25,6 @@ class LazyGreedy {
   int next(const Bitset& remaining);
   /// Never picks @p pose (e.g. one planned already).
   void exclude(int pose);
-  /// Coverable points of @p remaining of the last pick.
-  std::size_t lastValue() const { return last_value_; }
-  /// Poses verified on behalf of this selector.
-  std::size_t evaluations() const { return evaluations_; }
 
  private:
   struct Entry {
@@ -42,8 +38,6 @@ class LazyGreedy {
   std::vector<Entry> heap_;
   std::vector<char> excluded_;
   std::uint64_t round_ = 0;
-  std::size_t last_value_ = 0;
-  std::size_t evaluations_ = 0;
 };
 
 /// The greedy cover of @p remaining by lazy greedy: picks poses (and subtracts their coverable

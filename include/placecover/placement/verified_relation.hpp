@@ -30,17 +30,15 @@ class ReachBound {
   ReachBound(const reachability::ReachabilityMap& map, int dilation);
   /// True when the tool origin may reach @p p_B (base frame, m).
   bool mayReach(const Eigen::Vector3d& p_B) const;
-  /// Voxels of the dilated set.
-  std::size_t numFilled() const { return filled_; }
   /// Distance from the base origin beyond which mayReach is always false (m).
   double radius() const { return radius_; }
 
  private:
   double resolution_ = 1.0;
+  double inv_resolution_ = 1.0;
   Eigen::Vector3i min_key_ = Eigen::Vector3i::Zero();
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
   std::vector<std::uint8_t> cells_;
-  std::size_t filled_ = 0;
   double radius_ = 0.0;
 };
 
