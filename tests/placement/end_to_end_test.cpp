@@ -7,6 +7,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "../support/recheck.hpp"
 #include "../support/temp_dir.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/io/robot_config.hpp"
@@ -55,37 +56,7 @@ class EndToEndModes : public ::testing::TestWithParam<std::string> {};
 TEST_P(EndToEndModes, SolutionPassesAnIndependentRecheck) {
   const PlanRun r = plan(3, GetParam());
   const auto& p = r.prepared;
-  const auto& model = p.validator->robot();
-  constraints::ValidatorData vd(*p.validator);
-  robot::RobotData rd(model);
-  const double delta = p.scenario.task.coverage_radius;
-  std::vector<char> covered(p.targets->size(), 0);
-  for (const auto& part : r.solution.partials) {
-    const auto& traj = part.plan.trajectory;
-    ASSERT_GE(traj.size(), 2U);
-    EXPECT_TRUE(traj.front().isApprox(model.transport(), 1e-12));
-    EXPECT_TRUE(traj.back().isApprox(model.transport(), 1e-12));
-    EXPECT_TRUE(motion::validatePath(*p.validator, vd, traj, part.X_WB, 0.01));
-    // The reported path length is the tool path along the trajectory.
-    EXPECT_NEAR(motion::toolPathLength(model, rd, traj, 0.02), part.plan.path_length_m,
-                0.02 * part.plan.path_length_m + 1e-6);
-    for (const auto& g : part.plan.guards) {
-      robot::toolForwardKinematics(model, rd, g.q);
-      const Eigen::Vector3d focus =
-          coverage::toolFocus(model, rd, part.X_WB, p.scenario.task.standoff);
-      EXPECT_LT((focus - g.p_W).norm(), 1e-9);
-      for (int t : g.covered) {
-        EXPECT_LT((p.targets->p_W[static_cast<std::size_t>(t)] - focus).norm(), delta);
-        covered[static_cast<std::size_t>(t)] = 1;
-      }
-      // Every guard is visited by the trajectory.
-      bool visited = false;
-      for (const auto& q : traj) visited = visited || q.isApprox(g.q, 1e-12);
-      EXPECT_TRUE(visited);
-    }
-  }
-  std::size_t n = 0;
-  for (char c : covered) n += c ? 1 : 0;
+  const std::size_t n = testing::recheckPlan(p, r.solution, {p.validator.get()});
   EXPECT_EQ(n, r.solution.covered.size());
   const auto doc = io::solutionToJson(p, r.solution);
   EXPECT_EQ(doc["metrics"]["covered_points"].template get<std::size_t>(), n);

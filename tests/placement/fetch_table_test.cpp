@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/recheck.hpp"
 #include "../support/temp_dir.hpp"
 #include "../support/test_robots.hpp"
 #include "placecover/collision/collision_model.hpp"
@@ -74,8 +75,6 @@ TEST_F(FetchTable, WipesTheWholeTableTopAndPassesAnIndependentRecheck) {
   EXPECT_GE(sol.partials.size(), 2U);  // one side of the table cannot reach the far edge
   EXPECT_LE(sol.partials.size(), 4U);
 
-  const auto& model = p.validator->robot();
-  constraints::ValidatorData vd(*p.validator);
   // The robot config keeps the sampled ACM (pairs never seen colliding are not checked): re-check
   // with a validator that checks every pair the SRDF and the structure do not allow.
   collision::CollisionSettings every_pair;
@@ -85,37 +84,7 @@ TEST_F(FetchTable, WipesTheWholeTableTopAndPassesAnIndependentRecheck) {
                             p.scenario.robot, p.scenario.environment, every_pair));
   ASSERT_GT(strict->collisionPtr()->checkedLinkPairs().size(),
             p.collision->checkedLinkPairs().size());
-  constraints::ValidatorData strict_vd(*strict);
-  robot::RobotData rd(model);
-  const double delta = p.scenario.task.coverage_radius;
-  std::vector<char> covered(p.targets->size(), 0);
-  for (const auto& part : sol.partials) {
-    const auto& traj = part.plan.trajectory;
-    ASSERT_GE(traj.size(), 2U);
-    EXPECT_TRUE(traj.front().isApprox(model.transport(), 1e-12));
-    EXPECT_TRUE(traj.back().isApprox(model.transport(), 1e-12));
-    // Dense validity (limits, stability, self and table collision) of the whole trajectory.
-    EXPECT_TRUE(motion::validatePath(*p.validator, vd, traj, part.X_WB, 0.01));
-    EXPECT_TRUE(motion::validatePath(*strict, strict_vd, traj, part.X_WB, 0.01));
-    EXPECT_NEAR(motion::toolPathLength(model, rd, traj, 0.02), part.plan.path_length_m,
-                0.02 * part.plan.path_length_m + 1e-6);
-    for (const auto& g : part.plan.guards) {
-      EXPECT_TRUE(p.validator->isValid(vd, g.q, part.X_WB));
-      robot::toolForwardKinematics(model, rd, g.q);
-      const Eigen::Vector3d focus =
-          coverage::toolFocus(model, rd, part.X_WB, p.scenario.task.standoff);
-      EXPECT_LT((focus - g.p_W).norm(), 1e-9);
-      for (int t : g.covered) {
-        EXPECT_LT((p.targets->p_W[static_cast<std::size_t>(t)] - focus).norm(), delta);
-        covered[static_cast<std::size_t>(t)] = 1;
-      }
-      bool visited = false;
-      for (const auto& q : traj) visited = visited || q.isApprox(g.q, 1e-12);
-      EXPECT_TRUE(visited);
-    }
-  }
-  std::size_t n = 0;
-  for (char c : covered) n += c ? 1 : 0;
+  const std::size_t n = testing::recheckPlan(p, sol, {p.validator.get(), strict.get()}, true);
   EXPECT_EQ(n, p.targets->size());  // coverage recomputed from the guards alone
   EXPECT_EQ(n, sol.covered.size());
   const auto doc = io::solutionToJson(p, sol);
