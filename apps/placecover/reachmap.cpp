@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "placecover/collision/collision_model.hpp"
 #include "placecover/io/robot_config.hpp"
@@ -13,19 +14,6 @@
 namespace placecover::app {
 
 namespace {
-
-// Accepts numbers > 0 (CLI::PositiveNumber's message prints DBL_MAX).
-const CLI::Validator kPositive(
-    [](std::string& text) -> std::string {
-      try {
-        std::size_t end = 0;
-        const double v = std::stod(text, &end);
-        if (end == text.size() && v > 0.0) return {};
-      } catch (const std::exception&) {
-      }
-      return "expected a number > 0, got '" + text + "'";
-    },
-    "> 0");
 
 struct BuildArgs {
   std::string robot, out;
@@ -53,14 +41,16 @@ void addBuild(CLI::App& parent, int& exit_code) {
   cmd->add_option("--out,-o", a.out, "output map file (.pcrm)")->required();
   cmd->add_option("--samples", a.settings.samples, "configurations to sample")
       ->capture_default_str()
-      ->check(kPositive);
+      ->check(kSamplesCheck);
   cmd->add_option("--resolution", a.settings.resolution, "voxel edge (m)")
       ->capture_default_str()
-      ->check(kPositive);
-  cmd->add_option("--seed", a.settings.seed, "random seed")->capture_default_str();
+      ->check(kResolutionCheck);
+  cmd->add_option("--seed", a.settings.seed, "random seed")
+      ->capture_default_str()
+      ->check(kSeedCheck);
   cmd->add_option("--threads", a.settings.threads, "worker threads (0: all cores)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 1024));
+      ->check(kThreadsCheck);
   cmd->add_option("--directions", a.settings.num_directions, "tool-axis direction bins")
       ->capture_default_str()
       ->check(CLI::Range(reachability::kMinDirections, reachability::kMaxDirections));

@@ -5,9 +5,11 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <sstream>
 #include <utility>
 
 #include "placecover/core/error.hpp"
+#include "placecover/core/limits.hpp"
 
 namespace placecover::geometry {
 
@@ -65,8 +67,13 @@ void collectNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& pa
 
 TriangleMesh loadMesh(const std::filesystem::path& path, const Eigen::Vector3d& scale) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw ParseError(path.string(), "mesh file not found");
+  if (!std::filesystem::exists(path, ec)) throw ParseError(path.string(), "mesh file not found");
+  limits::checkInputFile(path, limits::kMaxMeshFileBytes, "mesh file");
+  if (!scale.allFinite() || (scale.array() == 0.0).any()) {
+    std::ostringstream msg;
+    msg << "mesh scale (" << scale.x() << ", " << scale.y() << ", " << scale.z()
+        << ") must be finite and non-zero";
+    throw ParseError(path.string(), msg.str());
   }
   Assimp::Importer importer;
   // Mesh data is meant in the frame it was authored in (a URDF link frame, a scenario part), as
@@ -79,12 +86,22 @@ TriangleMesh loadMesh(const std::filesystem::path& path, const Eigen::Vector3d& 
       importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                            aiProcess_SortByPType | aiProcess_DropNormals);
   if (scene == nullptr || scene->mRootNode == nullptr) {
-    throw ParseError(path.string(), std::string("cannot read mesh: ") + importer.GetErrorString());
+    throw ParseError(path.string(), limits::printable(std::string("cannot read mesh: ") +
+                                                      importer.GetErrorString()));
   }
   TriangleMesh mesh;
   collectNode(scene, scene->mRootNode, aiMatrix4x4(), mesh);
   if (mesh.empty()) throw ParseError(path.string(), "mesh holds no triangle");
   for (auto& v : mesh.vertices) v = v.cwiseProduct(scale);
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (!mesh.vertices[i].allFinite()) {
+      std::ostringstream msg;
+      const Eigen::Vector3d& v = mesh.vertices[i];
+      msg << "vertex " << i << " (" << v.x() << ", " << v.y() << ", " << v.z()
+          << ") is not finite (NaN or infinite coordinates, or out of range once scaled)";
+      throw ParseError(path.string(), msg.str());
+    }
+  }
   // A mirroring scale (negative determinant) turns counter-clockwise triangles clockwise: flip
   // them back so the right-hand normals still point out of the surface.
   if (scale.prod() < 0.0) {

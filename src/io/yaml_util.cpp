@@ -1,38 +1,104 @@
 #include "placecover/io/yaml_util.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 
 #include "placecover/core/error.hpp"
+#include "placecover/core/limits.hpp"
 #include "placecover/core/log.hpp"
 
 namespace placecover::io {
 
-YamlNode YamlNode::loadFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ParseError(file.string(), "cannot open file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(buf.str());
-  } catch (const YAML::Exception& e) {
-    throw ParseError(file.string(),
-                     "malformed YAML at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+namespace {
+
+std::string lineOf(const YAML::Node& n) { return std::to_string(n.Mark().line + 1); }
+
+// Every mapping key a plain scalar and given once, at most limits::kMaxYamlNodes nodes (aliases
+// counted at every use). Iterative (the depth is whatever yaml-cpp accepted); only collections
+// are queued.
+void checkTree(const YAML::Node& root, const std::string& file) {
+  std::vector<std::pair<YAML::Node, std::string>> todo{{root, ""}};
+  std::uint64_t visited = 1;
+  const auto count = [&](std::size_t n) {
+    visited += n;
+    if (visited > limits::kMaxYamlNodes) {
+      throw ParseError(file, "more than " + std::to_string(limits::kMaxYamlNodes) +
+                                 " YAML nodes (aliases count at every use; docs/limits.md)");
+    }
+  };
+  const auto queue = [&](const YAML::Node& n, const std::string& path) {
+    if (n.IsMap() || n.IsSequence()) todo.emplace_back(n, path);
+  };
+  while (!todo.empty()) {
+    const auto [node, path] = std::move(todo.back());
+    todo.pop_back();
+    if (node.IsSequence()) {
+      count(node.size());
+      std::size_t i = 0;
+      for (const auto& child : node) queue(child, path + "[" + std::to_string(i++) + "]");
+      continue;
+    }
+    count(2 * node.size());
+    std::map<std::string, std::string> lines;  // key -> line of its first use
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) {
+        throw ParseError(
+            file, limits::printable((path.empty() ? "" : "key '" + path + "': ") + "line " +
+                                    lineOf(kv.first) +
+                                    ": a complex key (a list, mapping or null) is not allowed; "
+                                    "keys must be plain names"));
+      }
+      const std::string& key = kv.first.Scalar();
+      const std::string child = path.empty() ? key : path + "." + key;
+      const auto [it, fresh] = lines.emplace(key, lineOf(kv.first));
+      if (!fresh) {
+        throw ParseError(file, limits::printable("key '" + child + "' is given twice (lines " +
+                                                 it->second + " and " + lineOf(kv.first) + ")"));
+      }
+      queue(kv.second, child);
+    }
   }
-  if (!root || root.IsNull()) throw ParseError(file.string(), "file is empty");
-  if (!root.IsMap()) throw ParseError(file.string(), "top level must be a mapping of keys");
-  return {root, file.string(), ""};
+}
+
+}  // namespace
+
+YamlNode YamlNode::loadFile(const std::filesystem::path& file) {
+  return loadText(limits::readInputFile(file, limits::kMaxTextFileBytes), file.string());
+}
+
+YamlNode YamlNode::loadText(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw ParseError(file, limits::printable("malformed YAML at line " +
+                                             std::to_string(e.mark.line + 1) + ": " + e.msg));
+  }
+  for (std::size_t i = 1; i < docs.size(); ++i) {
+    if (docs[i] && !docs[i].IsNull()) {
+      throw ParseError(file, "holds " + std::to_string(docs.size()) +
+                                 " YAML documents (a second one starts at line " + lineOf(docs[i]) +
+                                 "); expected one");
+    }
+  }
+  const YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
+  if (!root || root.IsNull()) throw ParseError(file, "file is empty");
+  if (!root.IsMap()) throw ParseError(file, "top level must be a mapping of keys");
+  checkTree(root, file);
+  return {root, file, ""};
 }
 
 void YamlNode::fail(const std::string& what) const {
-  throw ParseError(file_, (path_.empty() ? std::string() : "key '" + path_ + "': ") + what);
+  throw ParseError(
+      file_, limits::printable((path_.empty() ? std::string() : "key '" + path_ + "': ") + what));
 }
 
 void YamlNode::warn(const std::string& what) const {
-  log::warn(file_ + ": " + (path_.empty() ? std::string() : "key '" + path_ + "': ") + what);
+  log::warn(file_ + ": " +
+            limits::printable((path_.empty() ? std::string() : "key '" + path_ + "': ") + what));
 }
 
 void YamlNode::warnIfDegrees(double value_rad) const {
@@ -64,18 +130,34 @@ bool YamlNode::has(const std::string& key) const {
 YamlNode YamlNode::operator[](const std::string& key) const {
   const std::string child = path_.empty() ? key : path_ + "." + key;
   if (!node_.IsMap()) fail("expected a mapping");
-  if (!node_[key]) throw ParseError(file_, "missing required key '" + child + "'");
+  if (!node_[key]) {
+    throw ParseError(file_, limits::printable("missing required key '" + child + "'"));
+  }
   return {node_[key], file_, child};
+}
+
+void YamlNode::allowOnly(const std::vector<std::string>& allowed) const {
+  if (!node_.IsMap()) fail("expected a mapping");
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) fail("a complex key (a list, mapping or null) is not allowed");
+    const std::string& key = kv.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      throw ParseError(file_, limits::printable("unknown key '" +
+                                                (path_.empty() ? key : path_ + "." + key) + "'"));
+    }
+  }
 }
 
 void YamlNode::allowOnly(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) fail("expected a mapping");
   for (const auto& kv : node_) {
-    const auto key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail("a complex key (a list, mapping or null) is not allowed");
+    const std::string& key = kv.first.Scalar();
     bool ok = false;
     for (const char* a : allowed) ok = ok || key == a;
     if (!ok) {
-      throw ParseError(file_, "unknown key '" + (path_.empty() ? key : path_ + "." + key) + "'");
+      throw ParseError(file_, limits::printable("unknown key '" +
+                                                (path_.empty() ? key : path_ + "." + key) + "'"));
     }
   }
 }
@@ -88,7 +170,10 @@ YamlNode YamlNode::at(std::size_t i) const {
 std::vector<std::string> YamlNode::keys() const {
   if (!node_.IsMap()) fail("expected a mapping");
   std::vector<std::string> out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) fail("a complex key (a list, mapping or null) is not allowed");
+    out.push_back(kv.first.Scalar());
+  }
   return out;
 }
 

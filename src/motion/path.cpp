@@ -3,6 +3,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "placecover/core/error.hpp"
@@ -65,8 +66,11 @@ int segmentSteps(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step
   if (!(d > 0.0)) return 1;
   const double k = std::ceil(d / step * (1.0 - 1e-12));
   if (!(k < static_cast<double>(std::numeric_limits<int>::max()))) {
-    throw InvalidArgument("segmentSteps: segment of " + std::to_string(d) + " at step " +
-                          std::to_string(step) + " needs too many samples");
+    std::ostringstream msg;
+    msg << "segmentSteps: expected a check step that splits a segment of " << d
+        << " (rad or m) into at most " << std::numeric_limits<int>::max() << " samples, got step "
+        << step << " (algorithm.edge_check_step and joint limits: docs/limits.md)";
+    throw InvalidArgument(msg.str());
   }
   return k < 1.0 ? 1 : static_cast<int>(k);
 }

@@ -14,6 +14,7 @@
 #include "placecover/collision/collision.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/core/hash.hpp"
+#include "placecover/core/limits.hpp"
 #include "placecover/core/rng.hpp"
 #include "placecover/core/timer.hpp"
 #include "placecover/robot/ik.hpp"
@@ -26,7 +27,7 @@ namespace {
 // Bumped whenever the sampling, binning or quantisation changes (invalidates cached maps).
 constexpr std::uint64_t kAlgorithmVersion = 1;
 // Largest dense grid a build may produce (bytes of the position grid).
-constexpr std::size_t kMaxVoxels = std::size_t{1} << 30U;
+constexpr std::size_t kMaxVoxels = limits::kMaxVoxels;
 
 void validate(const BuildSettings& s) {
   if (!(s.resolution > 0.0) || !std::isfinite(s.resolution)) {
@@ -38,7 +39,10 @@ void validate(const BuildSettings& s) {
                           std::to_string(kMaxDirections) + " directions, got " +
                           std::to_string(s.num_directions));
   }
-  if (s.samples == 0) throw InvalidArgument("buildMap: expected samples > 0, got 0");
+  if (s.samples == 0 || s.samples > limits::kMaxSamples) {
+    throw InvalidArgument("buildMap: expected 1.." + std::to_string(limits::kMaxSamples) +
+                          " samples (docs/limits.md), got " + std::to_string(s.samples));
+  }
   if (s.threads < 0) {
     throw InvalidArgument("buildMap: expected threads >= 0, got " + std::to_string(s.threads));
   }
@@ -113,6 +117,10 @@ class Sampler {
     }
     robot::toolJacobian(model_, w.rd, w.q);
     const double m = robot::manipulability(model_, w.rd, w.q, s_.manipulability);
+    if (!std::isfinite(m)) {  // degenerate limits or kinematics: no quality to store
+      ++w.out_of_range;
+      return;
+    }
     const Eigen::Vector3d p = w.rd.X_BT.translation();
     const double kx = std::floor(p.x() * inv_res_);
     const double ky = std::floor(p.y() * inv_res_);
@@ -230,7 +238,8 @@ ReachabilityMap buildMap(const collision::CollisionModel& collision, const Build
   tbb::enumerable_thread_specific<Worker> workers(
       [&] { return Worker(collision, settings.num_directions); });
   detail::VoxelAccumulator merged(settings.num_directions);
-  const std::uint64_t num_chunks = (settings.samples + kSamplesPerChunk - 1) / kSamplesPerChunk;
+  const std::uint64_t num_chunks =
+      settings.samples / kSamplesPerChunk + (settings.samples % kSamplesPerChunk != 0 ? 1 : 0);
   BuildReport local;
   tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
   local.threads = arena.max_concurrency();
@@ -265,6 +274,13 @@ ReachabilityMap buildMap(const collision::CollisionModel& collision, const Build
     local.out_of_range += w.out_of_range;
   }
   local.samples = settings.samples;
+  if (merged.size() == 0 && local.valid_samples == 0 && local.out_of_range > 0) {
+    throw InvalidArgument(
+        "buildMap: no sample reached the map: the tool positions of all " +
+        std::to_string(local.out_of_range) + " samples within limits and collision-free lie " +
+        "beyond the voxel key range at resolution " + std::to_string(settings.resolution) +
+        " m (use a coarser resolution, >= " + std::to_string(limits::kMinResolution) + " m)");
+  }
   MapMetadata meta;
   meta.robot_name = collision.robot().name();
   meta.robot_hash = collision.robot().hash();

@@ -7,13 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 
 #include "placecover/core/atomic_file.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/core/hash.hpp"
+#include "placecover/core/limits.hpp"
 
 namespace placecover::reachability {
 
@@ -22,7 +21,7 @@ static_assert(std::endian::native == std::endian::little, "map files are little-
 namespace {
 
 constexpr int kZstdLevel = 5;
-constexpr std::uint64_t kMaxVoxels = std::uint64_t{1} << 31U;
+constexpr std::size_t kGrowthPointBytes = 3 * sizeof(std::uint64_t);
 
 class Writer {
  public:
@@ -61,7 +60,11 @@ class Reader {
     return s;
   }
   std::size_t pos() const { return pos_; }
-  [[noreturn]] void fail(const std::string& why) const { throw ParseError(source_, why); }
+  std::size_t remaining() const { return b_.size() - pos_; }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw ParseError(source_, limits::printable(why));
+  }
+  const std::string& source() const { return source_; }
 
  private:
   void need(std::size_t n, const char* what) const {
@@ -153,6 +156,10 @@ Header readHeader(Reader& r) {
   }
   h.filled = r.get<std::uint64_t>("filled voxels");
   const auto growth = r.get<std::uint32_t>("growth count");
+  if (growth > r.remaining() / kGrowthPointBytes) {
+    r.fail("truncated file: ends inside the header (growth)");
+  }
+  m.growth.reserve(growth);
   for (std::uint32_t i = 0; i < growth; ++i) {
     GrowthPoint p;
     p.samples = r.get<std::uint64_t>("growth");
@@ -165,28 +172,66 @@ Header readHeader(Reader& r) {
   return h;
 }
 
-// Grid and payload sizes that agree with each other, and the stored direction set (checked
-// after the checksum).
-void checkGrid(const Reader& r, const Header& h, const DirectionSet& expected) {
+std::string fmtNum(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// Finite numbers where the header holds doubles (NaN passes every "a > b" check unnoticed).
+void checkNumbers(const Reader& r, const Header& h) {
+  const MapMetadata& m = h.meta;
+  if (!(std::isfinite(m.max_manipulability) && m.max_manipulability >= 0.0)) {
+    r.fail("corrupt header: max manipulability " + fmtNum(m.max_manipulability));
+  }
+  if (!std::isfinite(m.manipulability.rotation_weight) ||
+      !std::isfinite(m.manipulability.joint_limit_k)) {
+    r.fail("corrupt header: manipulability settings are not finite");
+  }
+  for (const auto& d : h.dirs) {
+    if (!d.allFinite()) r.fail("corrupt header: a direction is not finite");
+  }
+}
+
+// Grid and payload sizes that agree with each other, within the voxel cap and the memory of the
+// machine, checked before anything is allocated for the payload.
+void checkGrid(const Reader& r, const Header& h, std::string_view packed) {
   if (!(h.grid.resolution > 0.0) || !std::isfinite(h.grid.resolution) ||
       (h.grid.dims.array() < 0).any()) {
-    r.fail("corrupt header: bad grid (resolution " + std::to_string(h.grid.resolution) + ")");
+    r.fail("corrupt header: bad grid (resolution " + fmtNum(h.grid.resolution) + ")");
   }
   constexpr int kKeyRange = 1 << 21;  // the builder's voxel keys are within +-2^20
   if ((h.grid.min_key.array().abs() > kKeyRange).any() || (h.grid.dims.array() > kKeyRange).any()) {
     r.fail("corrupt header: grid keys out of range");
   }
   const double dense = static_cast<double>(h.grid.dims.x()) * h.grid.dims.y() * h.grid.dims.z();
-  if (dense > static_cast<double>(kMaxVoxels)) {
-    r.fail("corrupt header: a grid of " + std::to_string(dense) + " voxels");
+  if (dense > static_cast<double>(limits::kMaxVoxels)) {
+    r.fail("corrupt header: a grid of " + fmtNum(dense) + " voxels is above the limit of " +
+           std::to_string(limits::kMaxVoxels) + " (docs/limits.md)");
   }
   const std::uint64_t voxels = h.grid.numVoxels();
   if (h.filled > voxels || h.raw != voxels + h.filled * static_cast<std::uint64_t>(h.num_dirs)) {
     r.fail("corrupt header: payload size " + std::to_string(h.raw) + " does not match a grid of " +
            std::to_string(voxels) + " voxels with " + std::to_string(h.filled) + " filled");
   }
+  const unsigned long long framed = ZSTD_getFrameContentSize(packed.data(), packed.size());
+  if (framed == ZSTD_CONTENTSIZE_ERROR) r.fail("corrupt payload: not a zstd frame");
+  if (framed != ZSTD_CONTENTSIZE_UNKNOWN && framed != h.raw) {
+    r.fail("corrupt payload: the compressed frame holds " + std::to_string(framed) +
+           " bytes, the header says " + std::to_string(h.raw));
+  }
+  // The decompressed payload, the position and direction codes, the bitmap and its rank index.
+  const double bytes = 2.0 * static_cast<double>(h.raw) + static_cast<double>(voxels) * 0.1875;
+  limits::checkMemory(bytes, r.source(),
+                      "loading a map of " + std::to_string(voxels) + " voxels (" +
+                          std::to_string(h.filled) + " filled x " + std::to_string(h.num_dirs) +
+                          " directions)");
+}
+
+// The stored direction set is the Fibonacci set of its size.
+void checkDirections(const Reader& r, const Header& h, const DirectionSet& expected) {
   for (std::uint32_t i = 0; i < h.num_dirs; ++i) {
-    if ((expected[static_cast<int>(i)] - h.dirs[i]).norm() > 1e-9) {
+    if (!((expected[static_cast<int>(i)] - h.dirs[i]).norm() <= 1e-9)) {
       r.fail("direction set differs from the Fibonacci set of " + std::to_string(h.num_dirs));
     }
   }
@@ -251,8 +296,10 @@ ReachabilityMap parseMap(std::string_view bytes, const std::string& source,
            "' does not match the expected " + hashToString(*expected_hash) +
            " (built for another robot model or settings; rebuild it)");
   }
+  checkNumbers(r, h);
+  checkGrid(r, h, bytes.substr(r.pos(), h.packed));
   DirectionSet directions(static_cast<int>(h.num_dirs));
-  checkGrid(r, h, directions);
+  checkDirections(r, h, directions);
   std::string raw(h.raw, '\0');
   const std::size_t n = ZSTD_decompress(raw.data(), raw.size(), bytes.data() + r.pos(), h.packed);
   if (ZSTD_isError(n) != 0U || n != h.raw) {
@@ -278,10 +325,7 @@ void saveMap(const std::filesystem::path& path, const ReachabilityMap& map) {
 
 ReachabilityMap loadMap(const std::filesystem::path& path,
                         std::optional<std::uint64_t> expected_hash) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path.string(), "cannot open the map file");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw ParseError(path.string(), "cannot read the map file");
+  const std::string bytes = limits::readInputFile(path, limits::kMaxMapFileBytes, "the map file");
   return parseMap(bytes, path.string(), expected_hash);
 }
 

@@ -10,6 +10,7 @@
 
 #include "placecover/core/error.hpp"
 #include "placecover/core/hash.hpp"
+#include "placecover/core/limits.hpp"
 
 namespace placecover::robot {
 
@@ -119,6 +120,11 @@ void RobotModel::resolveTree(RobotDescription& d) {
     if (!std::isfinite(jt.lower) || !std::isfinite(jt.upper)) {
       fail("joint '" + jt.name + "' has a non-finite limit");
     }
+    if (jt.type != JointType::kFixed && (std::abs(jt.lower) > limits::kMaxJointLimit ||
+                                         std::abs(jt.upper) > limits::kMaxJointLimit)) {
+      fail("joint '" + jt.name + "' has limits [" + fmtNum(jt.lower) + ", " + fmtNum(jt.upper) +
+           "] beyond +-" + fmtNum(limits::kMaxJointLimit) + " (rad or m; docs/limits.md)");
+    }
     if (jt.type != JointType::kFixed && jt.lower > jt.upper) {
       fail("joint '" + jt.name + "' has lower limit " + fmtNum(jt.lower) + " > upper limit " +
            fmtNum(jt.upper));
@@ -180,6 +186,7 @@ void RobotModel::resolveDofs(const RobotDescription& d) {
     if (planning_of_dof[static_cast<std::size_t>(joints_[static_cast<std::size_t>(j)].dof)] >= 0) {
       fail("coupled joint '" + c.joint + "' is also a planning joint");
     }
+    if (coupling_of.count(c.joint) != 0) fail("joint '" + c.joint + "' has two couplings");
     if (!std::isfinite(c.offset)) fail("coupling of '" + c.joint + "' has a non-finite offset");
     for (const auto& [term, coef] : c.terms) {
       const int tj = jointIndex(term);
@@ -385,7 +392,9 @@ void hashPose(Hasher& h, const Eigen::Isometry3d& X) {
 /// reports that file when it loads the mesh).
 std::uint64_t fileContentHash(const std::filesystem::path& path) {
   Hasher h;
-  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  std::ifstream in;
+  if (std::filesystem::is_regular_file(path, ec)) in.open(path, std::ios::binary);
   if (!in) {
     h.str("unreadable");
     return h.digest();

@@ -4,15 +4,19 @@
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
-#include <fstream>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <numbers>
 #include <sstream>
 
 #include "placecover/core/error.hpp"
+#include "placecover/core/limits.hpp"
 #include "placecover/core/log.hpp"
 
 namespace placecover::robot {
@@ -60,8 +64,8 @@ std::string xmlError(const tinyxml2::XMLDocument& doc) {
   std::string detail = firstLine(doc.ErrorStr());
   const auto pos = detail.find("Line number=");
   detail = pos == std::string::npos ? "" : detail.substr(detail.find(": ", pos) + 2);
-  return "malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " + kind +
-         (detail.empty() ? "" : " (" + detail + ")");
+  return limits::printable("malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " +
+                           kind + (detail.empty() ? "" : " (" + detail + ")"));
 }
 
 std::filesystem::path resolveUri(const std::string& uri, const std::string& source,
@@ -206,6 +210,86 @@ void warnDegreeOrigins(const std::vector<std::string>& found, const std::string&
             ": an angle above 2 pi in magnitude looks like degrees (URDF rpy is in radians)");
 }
 
+// The numeric attributes urdfdom reads (and the robot model uses): tag, attribute.
+constexpr std::array<std::pair<const char*, const char*>, 26> kNumericAttributes{{
+    {"origin", "xyz"},
+    {"origin", "rpy"},
+    {"axis", "xyz"},
+    {"mass", "value"},
+    {"inertia", "ixx"},
+    {"inertia", "ixy"},
+    {"inertia", "ixz"},
+    {"inertia", "iyy"},
+    {"inertia", "iyz"},
+    {"inertia", "izz"},
+    {"box", "size"},
+    {"cylinder", "radius"},
+    {"cylinder", "length"},
+    {"sphere", "radius"},
+    {"mesh", "scale"},
+    {"limit", "lower"},
+    {"limit", "upper"},
+    {"limit", "effort"},
+    {"limit", "velocity"},
+    {"mimic", "multiplier"},
+    {"mimic", "offset"},
+    {"dynamics", "damping"},
+    {"dynamics", "friction"},
+    {"safety_controller", "soft_lower_limit"},
+    {"safety_controller", "soft_upper_limit"},
+    {"safety_controller", "k_velocity"},
+}};
+
+// One number of an attribute: false when it is not a number at all (urdfdom reports that).
+bool parseNumber(std::string_view token, double& v) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  const auto r = std::from_chars(token.data(), token.data() + token.size(), v);
+  if (r.ptr != token.data() + token.size()) return false;
+  if (r.ec == std::errc::result_out_of_range) {
+    // Overflow is infinite, underflow is (about) zero.
+    v = std::strtod(std::string(token).c_str(), nullptr);
+    return true;
+  }
+  return r.ec == std::errc();
+}
+
+// What one numeric attribute value must satisfy besides being finite ("" when it does).
+std::string rangeError(const std::string& tag, const std::string& attr, double v) {
+  if ((tag == "box" || tag == "cylinder" || tag == "sphere") && !(v > 0.0)) return "must be > 0";
+  if (tag == "mesh" && v == 0.0) return "must not be 0";
+  if (tag == "mass" && v < 0.0) return "must be >= 0";
+  if (tag == "limit" && (attr == "lower" || attr == "upper") &&
+      std::abs(v) > limits::kMaxJointLimit) {
+    std::ostringstream msg;
+    msg << "must be within +-" << limits::kMaxJointLimit << " (rad or m; docs/limits.md)";
+    return msg.str();
+  }
+  return "";
+}
+
+// Every number urdfdom would read is finite and in its range (urdfdom itself takes a NaN mass
+// as no inertial and a NaN size as a shape): fails naming the element.
+void checkNumbers(const tinyxml2::XMLElement& e, const std::string& source) {
+  for (const auto* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
+    const std::string tag = c->Name();
+    for (const auto& [t, attr] : kNumericAttributes) {
+      const char* text = tag == t ? c->Attribute(attr) : nullptr;
+      if (text == nullptr) continue;
+      std::istringstream in(text);
+      std::string token;
+      while (in >> token) {
+        double v = 0.0;
+        if (!parseNumber(token, v)) break;
+        std::string why = std::isfinite(v) ? rangeError(tag, attr, v) : "expected a finite number";
+        if (why.empty()) continue;
+        throw ParseError(source, limits::printable(originOwner(*c) + " <" + tag + " " + attr +
+                                                   "=\"" + text + "\">: " + why));
+      }
+    }
+    checkNumbers(*c, source);
+  }
+}
+
 }  // namespace
 
 RobotDescription parseUrdf(const std::string& xml, const std::string& source,
@@ -220,6 +304,7 @@ RobotDescription parseUrdf(const std::string& xml, const std::string& source,
       throw ParseError(source, "not a URDF: the root element must be <robot>");
     }
     collectDegreeOrigins(*doc.RootElement(), degree_origins);
+    checkNumbers(*doc.RootElement(), source);
   }
   urdf::ModelInterfaceSharedPtr urdf_model;
   {
@@ -229,9 +314,10 @@ RobotDescription parseUrdf(const std::string& xml, const std::string& source,
     urdf_model = urdf::parseURDF(xml);
     console_bridge::restorePreviousOutputHandler();
     if (!urdf_model) {
-      throw ParseError(source, "invalid URDF: " + (handler.first_error.empty()
-                                                       ? std::string("urdfdom rejected it")
-                                                       : firstLine(handler.first_error)));
+      throw ParseError(
+          source, limits::printable("invalid URDF: " + (handler.first_error.empty()
+                                                            ? std::string("urdfdom rejected it")
+                                                            : firstLine(handler.first_error))));
     }
   }
   warnDegreeOrigins(degree_origins, source);
@@ -307,11 +393,7 @@ RobotDescription parseUrdf(const std::string& xml, const std::string& source,
 }
 
 RobotDescription loadUrdf(const std::filesystem::path& path, const UrdfOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path.string(), "cannot open URDF file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string xml = buf.str();
+  const std::string xml = limits::readInputFile(path, limits::kMaxTextFileBytes, "URDF file");
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw ParseError(path.string(), "URDF file is empty");
   }
@@ -320,11 +402,11 @@ RobotDescription loadUrdf(const std::filesystem::path& path, const UrdfOptions& 
 
 std::vector<std::pair<std::string, std::string>> loadSrdfDisabledCollisions(
     const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw ParseError(path.string(), "SRDF file not found");
+  const std::string xml = limits::readInputFile(path, limits::kMaxTextFileBytes, "SRDF file");
   tinyxml2::XMLDocument doc;
-  if (doc.LoadFile(path.string().c_str()) != tinyxml2::XML_SUCCESS) {
-    if (doc.ErrorID() == tinyxml2::XML_ERROR_FILE_NOT_FOUND) {
-      throw ParseError(path.string(), "SRDF file not found");
-    }
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
     throw ParseError(path.string(), xmlError(doc));
   }
   const tinyxml2::XMLElement* root = doc.RootElement();

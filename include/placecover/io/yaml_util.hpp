@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Strict YAML reading helpers: every error names the file and the key path, unknown keys are
-/// rejected, numbers must be finite.
+/// Strict YAML reading helpers: every error names the file and the key path, unknown, duplicate
+/// and complex keys and extra documents are rejected, numbers must be finite (docs/limits.md).
 
 #include <yaml-cpp/yaml.h>
 
@@ -22,14 +22,22 @@ class YamlNode {
   YamlNode(const YAML::Node& node, std::string file, std::string path)
       : node_(node), file_(std::move(file)), path_(std::move(path)) {}
 
-  /// Loads a YAML file whose root must be a mapping. @throws ParseError.
+  /// Loads a YAML file whose root must be a mapping, read with limits::readInputFile (a regular
+  /// file of at most limits::kMaxTextFileBytes). @throws ParseError as loadText, or naming the
+  /// file when it is missing, not a regular file or too large.
   static YamlNode loadFile(const std::filesystem::path& file);
+  /// Parses YAML @p text (errors name @p file): one document whose root is a mapping, every key
+  /// a plain scalar given once, at most limits::kMaxYamlNodes nodes. @throws ParseError naming
+  /// the file, the key path and the line.
+  static YamlNode loadText(const std::string& text, const std::string& file);
 
   bool has(const std::string& key) const;
   /// The child @p key; @throws ParseError when missing.
   YamlNode operator[](const std::string& key) const;
   /// Fails on keys not in @p allowed.
   void allowOnly(std::initializer_list<const char*> allowed) const;
+  /// allowOnly() for a list made at run time.
+  void allowOnly(const std::vector<std::string>& allowed) const;
   bool isMap() const { return node_.IsMap(); }
   bool isSequence() const { return node_.IsSequence(); }
   std::size_t size() const { return node_.size(); }

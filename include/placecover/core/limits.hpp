@@ -1,0 +1,77 @@
+#pragma once
+/// @file
+/// The input-limits policy (docs/limits.md): caps on input file sizes and on every count a job
+/// allocates memory or time for, the memory estimate check, and reading input files (regular
+/// files only, size-capped). Every violation is a ParseError naming the file (and key).
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace placecover::limits {
+
+/// One mebibyte (bytes).
+inline constexpr std::uint64_t kMiB = std::uint64_t{1} << 20U;
+
+/// Text inputs: scenario and robot YAML, URDF, SRDF, solution and summary JSON.
+inline constexpr std::uint64_t kMaxTextFileBytes = 256 * kMiB;
+/// Mesh files (STL, OBJ, PLY, DAE, ...), checked before assimp opens them.
+inline constexpr std::uint64_t kMaxMeshFileBytes = 1024 * kMiB;
+/// Reachability map files (.pcrm).
+inline constexpr std::uint64_t kMaxMapFileBytes = 4096 * kMiB;
+/// YAML nodes visited when a file is checked (aliases count every time they are used).
+inline constexpr std::uint64_t kMaxYamlNodes = std::uint64_t{1} << 24U;
+
+/// algorithm.target_points.
+inline constexpr int kMaxTargetPoints = 1'000'000;
+/// Candidate base poses: placements.poses plus every grid region's positions x yaw_count.
+inline constexpr std::uint64_t kMaxCandidatePoses = 200'000;
+/// algorithm.n_guards: guard candidates drawn (and held) per sampled point.
+inline constexpr int kMaxGuardsPerPoint = 1000;
+/// algorithm.f_max: consecutive guard failures before a placement stops.
+inline constexpr int kMaxGuardFailures = 100'000;
+/// Reachability map samples (reachability.samples, `reachmap build --samples`).
+inline constexpr std::uint64_t kMaxSamples = 1'000'000'000;
+/// Voxels of a map's dense position grid (bytes of the grid; built or read).
+inline constexpr std::uint64_t kMaxVoxels = std::uint64_t{1} << 30U;
+/// Finest map resolution (m): keeps every pose within +-1048 m in the voxel key range.
+inline constexpr double kMinResolution = 1e-3;
+/// Finest edge re-validation step (rad or m, algorithm.edge_check_step).
+inline constexpr double kMinCheckStep = 1e-4;
+/// Largest magnitude of a URDF joint limit (rad or m).
+inline constexpr double kMaxJointLimit = 1e4;
+/// The thread cap is the larger of this and 4 x the hardware threads.
+inline constexpr int kMinThreadCap = 256;
+
+/// Largest --threads value: max(kMinThreadCap, 4 x std::thread::hardware_concurrency()).
+int maxThreads();
+
+/// Memory a job may use (bytes): the physical memory (sysconf), lowered by the environment
+/// variable PLACECOVER_MAX_MEMORY (bytes) when set. 0 when unknown (no check).
+std::uint64_t memoryLimitBytes();
+
+/// @throws ParseError(@p file, "@p what needs an estimated N of memory, more than the M ...")
+/// when @p estimate_bytes exceeds memoryLimitBytes().
+void checkMemory(double estimate_bytes, const std::string& file, const std::string& what);
+
+/// "12.3 MiB" style size.
+std::string formatBytes(double bytes);
+
+/// @p text with every byte that is not printable ASCII or part of valid UTF-8 (and every
+/// control character) written as \xNN, so an error line never carries raw binary.
+std::string printable(std::string_view text);
+
+/// Checks that @p path is a regular file (symbolic links followed) of at most @p max_bytes and
+/// returns its size. @p what names the file in "cannot open WHAT" (e.g. "file", "URDF file").
+/// @throws ParseError(path, ...) when it is missing, unreadable, a directory, a device, a FIFO or
+/// a socket, or too large.
+std::uint64_t checkInputFile(const std::filesystem::path& path, std::uint64_t max_bytes,
+                             std::string_view what = "file");
+
+/// Reads the whole of @p path after the checks of checkInputFile (never blocks on a FIFO,
+/// never reads past @p max_bytes). @throws ParseError(path, ...).
+std::string readInputFile(const std::filesystem::path& path, std::uint64_t max_bytes,
+                          std::string_view what = "file");
+
+}  // namespace placecover::limits

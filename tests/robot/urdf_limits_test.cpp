@@ -1,0 +1,164 @@
+// URDF values urdfdom accepts (or turns into "no inertial") that the input-limits policy refuses
+// (docs/limits.md, issue 12): every number finite, shapes of positive size, limits within range.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <string>
+
+#include "../support/temp_dir.hpp"
+#include "../support/test_robots.hpp"
+#include "placecover/core/error.hpp"
+#include "placecover/robot/urdf_loader.hpp"
+
+namespace placecover::robot {
+namespace {
+
+using ::testing::HasSubstr;
+
+const char* kTwo = R"(<?xml version="1.0"?>
+<robot name="two">
+  <link name="base">
+    <inertial><origin xyz="ORIGIN"/><mass value="MASS"/>
+      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+    <collision><geometry><box size="BOX"/></geometry></collision></link>
+  <link name="l1"><visual><geometry><sphere radius="RADIUS"/></geometry></visual></link>
+  <joint name="j1" type="JTYPE"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="LOWER" upper="UPPER" effort="1" velocity="1"/></joint>
+</robot>)";
+
+struct Values {
+  std::string origin = "0 0 0.1", mass = "2", box = "0.2 0.2 0.2", radius = "0.05";
+  std::string lower = "-1", upper = "1", type = "revolute";
+};
+
+std::string urdf(const Values& v) {
+  std::string s = kTwo;
+  const auto put = [&s](const std::string& key, const std::string& value) {
+    s.replace(s.find(key), key.size(), value);
+  };
+  put("ORIGIN", v.origin);
+  put("MASS", v.mass);
+  put("BOX", v.box);
+  put("RADIUS", v.radius);
+  put("JTYPE", v.type);
+  put("LOWER", v.lower);
+  put("UPPER", v.upper);
+  return s;
+}
+
+std::string errorOf(const std::string& xml) {
+  try {
+    parseUrdf(xml, "two.urdf", ".");
+  } catch (const ParseError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(UrdfLimits, ValidValuesStillLoad) {
+  EXPECT_EQ(errorOf(urdf({})), "(no error)");
+  Values v;
+  v.mass = "0";                // massless links are allowed (a warning elsewhere)
+  v.origin = "+0.1 1e-400 0";  // a sign and an underflow are still numbers
+  EXPECT_EQ(errorOf(urdf(v)), "(no error)");
+  const RobotDescription d = parseUrdf(urdf({}), "two.urdf", ".");
+  EXPECT_DOUBLE_EQ(d.links[0].inertial.mass, 2.0);
+}
+
+TEST(UrdfLimits, NonFiniteMassIsRefused) {
+  Values v;
+  v.mass = "nan";  // urdfdom: no inertial at all (the robot check reported 0 kg)
+  EXPECT_EQ(errorOf(urdf(v)),
+            "two.urdf: link 'base' <inertial> <mass value=\"nan\">: expected a finite number");
+  v.mass = "inf";
+  EXPECT_THAT(errorOf(urdf(v)), HasSubstr("<mass value=\"inf\">: expected a finite number"));
+  v.mass = "1e999";
+  EXPECT_THAT(errorOf(urdf(v)), HasSubstr("<mass value=\"1e999\">: expected a finite number"));
+  v.mass = "-1";
+  EXPECT_THAT(errorOf(urdf(v)), HasSubstr("<mass value=\"-1\">: must be >= 0"));
+}
+
+TEST(UrdfLimits, NonFiniteInertialOriginIsRefused) {
+  Values v;
+  v.origin = "0 nan 0";
+  EXPECT_EQ(errorOf(urdf(v)),
+            "two.urdf: link 'base' <inertial> <origin xyz=\"0 nan 0\">: expected a finite number");
+}
+
+TEST(UrdfLimits, ShapeSizesMustBePositiveAndFinite) {
+  Values v;
+  for (const char* box : {"nan 1 1", "-1 1 1", "0 1 1"}) {
+    v.box = box;
+    EXPECT_THAT(errorOf(urdf(v)), HasSubstr("two.urdf: link 'base' <collision> <geometry> <box "
+                                            "size=\"" +
+                                            std::string(box) + "\">: "))
+        << box;
+  }
+  v = {};
+  v.radius = "-0.05";
+  EXPECT_EQ(errorOf(urdf(v)),
+            "two.urdf: link 'l1' <visual> <geometry> <sphere radius=\"-0.05\">: must be > 0");
+}
+
+TEST(UrdfLimits, MeshScaleMustBeFiniteAndNonZero) {
+  std::string s = urdf({});
+  s.replace(s.find("<sphere radius=\"0.05\"/>"), 23,
+            "<mesh filename=\"m.stl\" scale=\"nan 1 1\"/>");
+  EXPECT_EQ(errorOf(s),
+            "two.urdf: link 'l1' <visual> <geometry> <mesh scale=\"nan 1 1\">: expected a finite "
+            "number");
+}
+
+TEST(UrdfLimits, HugeJointLimitsNameTheJoint) {
+  // Before: accepted, and `reachmap build` failed with "ReachabilityMap::ReachabilityMap:
+  // expected 0 direction codes, got N" (NaN qualities), naming no file.
+  Values v;
+  v.lower = "-1e300";
+  v.upper = "1e300";
+  EXPECT_EQ(errorOf(urdf(v)),
+            "two.urdf: joint 'j1' <limit lower=\"-1e300\">: must be within +-10000 (rad or m; "
+            "docs/limits.md)");
+  v.type = "prismatic";
+  v.lower = "0";
+  v.upper = "inf";
+  EXPECT_THAT(errorOf(urdf(v)), HasSubstr("joint 'j1' <limit upper=\"inf\">: expected a finite"));
+}
+
+TEST(UrdfLimits, UrdfAndSrdfMustBeRegularFiles) {
+  testing::TempDir dir;
+  EXPECT_EQ(
+      [&] {
+        try {
+          loadUrdf("/dev/zero");
+        } catch (const ParseError& e) {
+          return std::string(e.what());
+        }
+        return std::string("(no error)");
+      }(),
+      "/dev/zero: not a regular file (a character device)");
+  const auto fifo = dir.path() / "robot.srdf";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THROW(loadSrdfDisabledCollisions(fifo), ParseError);
+  EXPECT_THROW(loadUrdf(dir.path()), ParseError);
+}
+
+TEST(RobotModelLimits, HugeJointLimitsAreRefused) {
+  // A description built in code skips the URDF check; the model refuses it too (the map build
+  // then met NaN qualities: "ReachabilityMap::ReachabilityMap: expected 0 direction codes").
+  RobotDescription d = testing::planar2R();
+  d.source = "arm.yaml";
+  d.joints[0].lower = -1e300;
+  d.joints[0].upper = 1e300;
+  try {
+    RobotModel m(std::move(d));
+    FAIL() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "arm.yaml: joint 'j1' has limits [-1e+300, 1e+300] beyond +-10000 (rad or m; "
+              "docs/limits.md)");
+  }
+}
+
+}  // namespace
+}  // namespace placecover::robot
