@@ -5,7 +5,10 @@
 #include <memory>
 #include <optional>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
+#include "messages.hpp"
+#include "placecover/core/atomic_file.hpp"
 #include "placecover/io/bound.hpp"
 #include "placecover/io/solution_json.hpp"
 #include "thread_limit.hpp"
@@ -45,11 +48,12 @@ void addBoundCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "bound", "fewest placements that cover the verified relation (COIN-OR CBC set cover)");
   cmd->add_option("SCENARIO", opts->scenario, "scenario YAML")->required();
-  cmd->add_option("--seed", opts->seed, "random seed (default: the scenario's)");
+  cmd->add_option("--seed", opts->seed, "random seed (default: the scenario's)")->check(kSeedCheck);
   cmd->add_option("--coverage", opts->coverage,
                   "also solve for this fraction of all target points, in (0, 1]");
   cmd->add_option("--time-limit", opts->time_limit, "CBC time limit per solve (s)");
-  cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)");
+  cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)")
+      ->check(kThreadsCheck);
   cmd->add_flag("--no-cache", opts->no_cache, "neither read nor write the relation cache");
   cmd->add_option("--out", opts->out, "write OUT/bound.json");
   cmd->callback([opts, &exit_code] {
@@ -60,10 +64,12 @@ void addBoundCommand(CLI::App& app, int& exit_code) {
     bs.use_cache = !opts->no_cache;
     io::checkBoundSettings(bs);
     io::Scenario scenario = io::loadScenario(opts->scenario);
+    const auto file = std::filesystem::path(opts->out) / "bound.json";
+    if (!opts->out.empty()) checkReplaceable(file);  // before the work, not after it
     const std::uint64_t seed = opts->seed.value_or(scenario.seed);
-    const auto status = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };
-    const io::PreparedScenario prepared = io::prepareScenario(std::move(scenario), seed, status);
-    const io::BoundResult r = io::computeBound(prepared, bs, status);
+    const io::PreparedScenario prepared =
+        io::prepareScenario(std::move(scenario), seed, statusLine);
+    const io::BoundResult r = io::computeBound(prepared, bs, statusLine);
     std::printf(
         "verified relation: %zu poses x %zu points, %zu coverable (%.1f %%), %zu of %zu "
         "bound pairs coverable, %.2f s%s\n",
@@ -78,7 +84,6 @@ void addBoundCommand(CLI::App& app, int& exit_code) {
       printCover(what, *r.partial, r.coverable_points);
     }
     if (!opts->out.empty()) {
-      const auto file = std::filesystem::path(opts->out) / "bound.json";
       io::writeJson(file, io::boundToJson(prepared, r));
       std::printf("wrote %s\n", file.string().c_str());
     }

@@ -2,14 +2,19 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <exception>
 #include <memory>
 #include <optional>
+#include <string>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
+#include "messages.hpp"
 #include "placecover/core/atomic_file.hpp"
 #include "placecover/io/bound.hpp"
 #include "placecover/io/evaluation.hpp"
 #include "placecover/io/solution_json.hpp"
+#include "signals.hpp"
 #include "thread_limit.hpp"
 
 namespace placecover::app {
@@ -48,6 +53,23 @@ std::string fig8Csv(const nlohmann::json& summary) {
   return out;
 }
 
+// --runs: a whole number >= 1 (CLI::PositiveNumber's message prints DBL_MAX's 309 digits).
+const CLI::Validator kRunsCheck(
+    [](std::string& value) -> std::string {
+      std::size_t used = 0;
+      long long n = 0;
+      try {
+        n = std::stoll(value, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != value.size() || n < 1) {
+        return "expected a whole number >= 1, got '" + value + "'";
+      }
+      return {};
+    },
+    "INT>=1");
+
 void printTable(const nlohmann::json& summary, const std::vector<io::RunMetrics>& runs) {
   std::printf("\n%-32s %14s %14s\n", "metric", "mean", "std");
   for (const auto& field : io::fieldsOf(runs)) {
@@ -62,9 +84,10 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<EvaluateOptions>();
   auto* cmd = app.add_subcommand("evaluate", "run the planner N times with seeds S, S+1, ...");
   cmd->add_option("SCENARIO", opts->scenario, "scenario YAML")->required();
-  cmd->add_option("--runs", opts->runs, "number of runs")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", opts->seed, "first seed (default: the scenario's)");
-  cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)");
+  cmd->add_option("--runs", opts->runs, "number of runs (>= 1)")->check(kRunsCheck);
+  cmd->add_option("--seed", opts->seed, "first seed (default: the scenario's)")->check(kSeedCheck);
+  cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)")
+      ->check(kThreadsCheck);
   cmd->add_option("--mode", opts->mode,
                   "paper | best: override algorithm.mode (and reset selector, relation and "
                   "pruning to that mode's defaults)")
@@ -80,43 +103,65 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
     io::Scenario scenario = io::loadScenario(opts->scenario);
     if (!opts->mode.empty()) io::applyMode(scenario, opts->mode);
     const std::filesystem::path out =
-        opts->out.empty() ? "out/" + scenario.name + "-eval" : opts->out;
+        opts->out.empty() ? "out/" + safeFolderName(scenario.name) + "-eval" : opts->out;
+    for (const char* name : {"summary.json", "runs.csv", "fig7.csv", "fig8.csv"}) {
+      checkReplaceable(out / name);  // before the work, not after it
+    }
+    checkReplaceable(out / "run_000" / "solution.json");
     const std::uint64_t first = opts->seed.value_or(scenario.seed);
     const auto planners = io::paperPlanners(scenario);
     const io::PreparedScenario base = io::prepareScenario(scenario, first);
+    // From here on a signal keeps the runs done (before, there are none: the default action).
+    std::optional<StopOnSignal> stop(std::in_place);
+    placement::CombinedProgress progress;
+    progress.should_stop = StopOnSignal::check();
     std::vector<io::RunMetrics> runs;
     for (int i = 0; i < opts->runs; ++i) {
       const std::uint64_t seed = first + static_cast<std::uint64_t>(i);
       const io::PreparedScenario prepared = io::reseedScenario(base, seed);
-      const placement::Solution sol = io::runPlanner(prepared, planners);
+      placement::Solution sol = io::runPlanner(prepared, planners, progress);
+      if (StopOnSignal::requested()) sol.interrupted = true;
+      if (i == 0) {
+        io::writeJson(out / "run_000" / "solution.json", io::solutionToJson(prepared, sol));
+      }
+      if (sol.interrupted) break;  // an unfinished run is no sample of the statistics
       runs.push_back(io::runMetrics(sol, seed, opts->coverage));
       if (opts->bound) {
         io::BoundSettings bs;
         bs.coverage = opts->coverage;
         io::addBound(runs.back(), io::computeBound(prepared, bs));
       }
-      if (i == 0) {
-        io::writeJson(out / "run_000" / "solution.json", io::solutionToJson(prepared, sol));
-      }
       std::string bound;
       if (opts->bound) {
         bound = ", optimum " + std::to_string(static_cast<int>(runs.back().bound_placements)) +
                 " (lower bound " + std::to_string(static_cast<int>(runs.back().bound_lower)) + ")";
       }
-      std::fprintf(stderr,
-                   "run %d/%d (seed %llu): %zu partial solutions%s, coverage %.1f %%, %.1f s\n",
-                   i + 1, opts->runs, static_cast<unsigned long long>(seed), sol.partials.size(),
-                   bound.c_str(), 100.0 * sol.coverage(), sol.total_s);
+      char line[192];
+      std::snprintf(line, sizeof(line),
+                    "run %d/%d (seed %llu): %zu partial solutions%s, coverage %.1f %%, %.1f s",
+                    i + 1, opts->runs, static_cast<unsigned long long>(seed), sol.partials.size(),
+                    bound.c_str(), 100.0 * sol.coverage(), sol.total_s);
+      statusLine(line);
     }
+    const bool interrupted = StopOnSignal::requested();
     const nlohmann::json summary =
-        io::summaryToJson(scenario, runs, "run_000/solution.json", opts->coverage);
+        io::summaryToJson(scenario, runs, "run_000/solution.json", opts->coverage, interrupted);
     writeFileAtomic(out / "runs.csv", io::runsCsv(runs));
     writeFileAtomic(out / "fig7.csv", figureCsv(summary));
     writeFileAtomic(out / "fig8.csv", fig8Csv(summary));
     io::writeJson(out / "summary.json", summary);
+    stop.reset();  // the runs are kept: a signal now ends the process at once
     printTable(summary, runs);
     std::printf("wrote %s/{summary.json,runs.csv,fig7.csv,fig8.csv,run_000/solution.json}\n",
                 out.string().c_str());
+    if (StopOnSignal::requested()) {
+      std::fflush(stdout);
+      statusLine("placecover: " + StopOnSignal::note() + ": kept " + std::to_string(runs.size()) +
+                 " of " + std::to_string(opts->runs) + " runs in " +
+                 (out / "summary.json").string());
+      exit_code = StopOnSignal::exitCode();
+      return;
+    }
     exit_code = kExitOk;
   });
 }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "placecover/core/version.hpp"
 #include "placecover/io/bound.hpp"
 #include "placecover/io/solution_json.hpp"
 
@@ -128,7 +129,8 @@ std::string runsCsv(const std::vector<RunMetrics>& runs) {
 }
 
 nlohmann::json summaryToJson(const Scenario& scenario, const std::vector<RunMetrics>& runs,
-                             const std::string& first_solution, double coverage_target) {
+                             const std::string& first_solution, double coverage_target,
+                             bool interrupted) {
   nlohmann::json doc;
   doc["format"] = "placecover-evaluation";
   doc["version"] = 1;
@@ -137,8 +139,11 @@ nlohmann::json summaryToJson(const Scenario& scenario, const std::vector<RunMetr
                      {"robot", scenario.robot->name()},
                      {"robot_file", scenario.robot_file.string()}};
   doc["config"] = configToJson(scenario);
+  doc["placecover_version"] = kVersion;
+  doc["inputs"] = inputsToJson(scenario, false);
   doc["coverage_target"] = coverage_target;
   doc["runs"] = runs.size();
+  doc["interrupted"] = interrupted;
   nlohmann::json seeds = nlohmann::json::array();
   for (const auto& r : runs) seeds.push_back(r.seed);
   doc["seeds"] = seeds;

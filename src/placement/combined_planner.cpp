@@ -20,7 +20,7 @@ void recordPartial(Solution& sol, PartialSolution part, Bitset& covered, double 
   sol.partials.push_back(std::move(part));
   sol.covered = covered.ids();
   sol.total_s = elapsed_s;
-  if (progress) progress(sol);
+  if (progress.on_partial) progress.on_partial(sol);
 }
 
 coverage::PlacementContext placementContext(const CombinedProblem& problem,
@@ -67,6 +67,10 @@ Solution planCombined(const CombinedProblem& problem, const CombinedSettings& se
       break;
     }
     if (targetReached(settings, covered.count(), T.size())) break;
+    if (progress.stopRequested()) {
+      sol.interrupted = true;
+      break;
+    }
     const std::size_t i = selector.select(R);
     PartialSolution part;
     part.pose_index = R.pose[i];

@@ -72,9 +72,12 @@ std::vector<int> ilpOrder(VerifiedRelation& rel, std::size_t n_points, std::size
 // or the set-cover ILP's placements, over every pose (selector ilp) or over the poses the lazy
 // greedy verified (improve ilp).
 // @p required: points to cover (n_points: every coverable one).
+// Stopped (@p progress): no ILP is started and the planner plans nothing.
 std::vector<int> selectPlacements(VerifiedRelation& rel, std::size_t n_points, std::size_t required,
-                                  const VerifiedPlanSettings& vs, SelectionReport& report) {
+                                  const VerifiedPlanSettings& vs, SelectionReport& report,
+                                  const CombinedProgress& progress) {
   if (vs.selector != SelectorKind::kLazy) rel.verifyEverything();
+  if (progress.stopRequested()) return {};
   if (vs.selector == SelectorKind::kIlp) {
     return ilpOrder(rel, n_points, required, vs.ilp_time_limit_s, report);
   }
@@ -82,7 +85,7 @@ std::vector<int> selectPlacements(VerifiedRelation& rel, std::size_t n_points, s
   all.setAll();
   std::vector<int> picks = lazyGreedyCover(rel, all, n_points - required);
   report.greedy_placements = static_cast<int>(picks.size());
-  if (vs.improve == ImproveKind::kIlp && picks.size() > 1) {
+  if (vs.improve == ImproveKind::kIlp && picks.size() > 1 && !progress.stopRequested()) {
     return ilpOrder(rel, n_points, required, vs.ilp_time_limit_s, report);
   }
   return picks;
@@ -112,8 +115,10 @@ Solution planVerified(const CombinedProblem& problem, const CombinedSettings& se
   sol.selection.selector = toString(verified.selector);
   sol.selection.improve =
       verified.selector == SelectorKind::kIlp ? "none" : toString(verified.improve);
-  VerifiedRelation rel(problem.validator, T, problem.G, *problem.map, settings.task,
-                       verified.verify, settings.seed);
+  VerifySettings verify = verified.verify;
+  if (progress.should_stop) verify.should_stop = progress.should_stop;
+  VerifiedRelation rel(problem.validator, T, problem.G, *problem.map, settings.task, verify,
+                       settings.seed);
   sol.reachability_s = rel.stats().bound_seconds;
   sol.initial_counts.resize(problem.G.size());
   for (std::size_t g = 0; g < rel.size(); ++g) {
@@ -127,7 +132,8 @@ Solution planVerified(const CombinedProblem& problem, const CombinedSettings& se
           ? static_cast<std::size_t>(
                 std::ceil(settings.coverage_target * static_cast<double>(T.size()) - 1e-9))
           : T.size();
-  const std::vector<int> queue = selectPlacements(rel, T.size(), required, verified, sol.selection);
+  const std::vector<int> queue =
+      selectPlacements(rel, T.size(), required, verified, sol.selection, progress);
   sol.selection.selection_s = select_time.seconds();
   LazyGreedy lazy(rel, remaining);  // patches points that planning did not cover
   for (int g : queue) lazy.exclude(g);
@@ -139,6 +145,10 @@ Solution planVerified(const CombinedProblem& problem, const CombinedSettings& se
       break;
     }
     if (targetReached(settings, covered.count(), T.size())) break;
+    if (progress.stopRequested()) {
+      sol.interrupted = true;
+      break;
+    }
     const int g = next_queued < queue.size() ? queue[next_queued++] : lazy.next(remaining);
     if (g < 0) break;
     const auto gi = static_cast<std::size_t>(g);

@@ -190,6 +190,7 @@ void VerifiedRelation::markCovered(std::size_t g, const Eigen::VectorXd& q,
 
 void VerifiedRelation::checkPoints(std::size_t g, const std::vector<int>& todo) {
   if (todo.empty()) return;
+  if (settings_.should_stop && settings_.should_stop()) return;
   Stopwatch sw;
   if (checked_[g].none()) ++stats_.poses_touched;
   // Two passes: points at least delta/2 apart first; a configuration covers every point within
@@ -235,7 +236,10 @@ const Bitset& VerifiedRelation::verify(std::size_t g) {
 }
 
 void VerifiedRelation::verifyEverything() {
-  for (std::size_t g = 0; g < G_.size(); ++g) verify(g);
+  for (std::size_t g = 0; g < G_.size(); ++g) {
+    if (settings_.should_stop && settings_.should_stop()) return;
+    verify(g);
+  }
 }
 
 const Eigen::VectorXd* VerifiedRelation::solution(std::size_t g, int t) const {

@@ -1,3 +1,9 @@
 # The command-line contract (exit codes, one-line errors, atomic outputs), run on the binary.
 add_test(NAME cli.contract COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
                                    $<TARGET_FILE:placecover> ${PROJECT_SOURCE_DIR})
+# Interruption (SIGINT/SIGTERM keep the work done), safe writes, safe folder names, messages.
+add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals_test.sh
+                                  $<TARGET_FILE:placecover> ${PROJECT_SOURCE_DIR})
+# The input-limits policy (docs/limits.md): bad input of every kind exits 2 in bounded time.
+add_test(NAME cli.limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/limits_test.sh
+                                 $<TARGET_FILE:placecover> ${PROJECT_SOURCE_DIR})

@@ -73,8 +73,10 @@ std::string runsCsv(const std::vector<RunMetrics>& runs);
 /// summary.json: format "placecover-evaluation", mean/std of every metric, Fig. 7 (coverage after
 /// k partial solutions, runs that stopped earlier keep their final coverage) and Fig. 8 data
 /// (runtime, coverage after every partial solution of every run), and @p first_solution (the
-/// relative path of one run's solution.json).
+/// relative path of one run's solution.json). @p interrupted: the evaluation was stopped by a
+/// signal, @p runs are the runs finished before it ("interrupted": true).
 nlohmann::json summaryToJson(const Scenario& scenario, const std::vector<RunMetrics>& runs,
-                             const std::string& first_solution, double coverage_target = 0.967);
+                             const std::string& first_solution, double coverage_target = 0.967,
+                             bool interrupted = false);
 
 }  // namespace placecover::io

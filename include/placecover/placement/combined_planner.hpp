@@ -5,6 +5,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "placecover/coverage/coverage_planner.hpp"
 #include "placecover/placement/reachability_relation.hpp"
@@ -98,6 +100,9 @@ struct Solution {
   double tsp_s = 0.0;
   double total_s = 0.0;
   SelectionReport selection;
+  /// The run was stopped early (CombinedProgress::should_stop): the partial solutions are the
+  /// ones finished before the stop.
+  bool interrupted = false;
   /// Guards over all partial solutions.
   std::size_t guardCount() const {
     std::size_t n = 0;
@@ -115,18 +120,39 @@ struct Solution {
   }
 };
 
-/// Called after each partial solution (for progress reporting).
-using CombinedProgress = std::function<void(const Solution&)>;
+/// Progress reporting and cancellation of a planner run.
+struct CombinedProgress {
+  /// Called after each partial solution (may be empty).
+  std::function<void(const Solution&)> on_partial;
+  /// Polled between partial solutions and inside the long loops (verification); returning true
+  /// makes the planner stop soon: the partial solution being planned is finished, no further
+  /// one is started, and Solution::interrupted is set. Called from worker threads too, so it
+  /// must be thread-safe and cheap (e.g. reading a std::atomic<bool>); it never changes what is
+  /// planned while it returns false. May be empty (never stop).
+  std::function<bool()> should_stop;
+
+  CombinedProgress() = default;
+  /// Progress reporting only (implicit, so a plain callback can be passed).
+  template <class F, class = std::enable_if_t<std::is_invocable_v<F&, const Solution&> &&
+                                              !std::is_same_v<std::decay_t<F>, CombinedProgress>>>
+  CombinedProgress(F callback)  // NOLINT(google-explicit-constructor)
+      : on_partial(std::move(callback)) {}
+
+  /// True when should_stop is set and returns true.
+  bool stopRequested() const { return should_stop && should_stop(); }
+};
 
 /// Appends @p part (which covered something) to @p sol: adds its points to @p covered, stamps
 /// covered_total and elapsed_s (@p elapsed_s, planner wall time), updates sol.covered and
-/// sol.total_s, and reports @p progress.
+/// sol.total_s, and reports it to progress.on_partial.
 void recordPartial(Solution& sol, PartialSolution part, Bitset& covered, double elapsed_s,
                    const CombinedProgress& progress);
 
 /// Algorithm 1: R from the map (Alg. 2), then repeatedly plan the selected pose (Alg. 3/4),
 /// subtract the actually covered points from every R(p'), drop empty entries, until all points
-/// are covered or R is empty. Partial solutions that cover nothing are not recorded.
+/// are covered or R is empty. Partial solutions that cover nothing are not recorded. When
+/// progress.stopRequested() before a placement is planned, the loop ends and the solution is
+/// marked interrupted.
 Solution planCombined(const CombinedProblem& problem, const CombinedSettings& settings,
                       const coverage::CoveragePlanners& planners,
                       const PlacementSelector& selector = GreedyPlacementSelector(),

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -47,6 +48,9 @@ struct VerifySettings {
   /// IK budget per pair (the guard sampler's budget by default).
   robot::IkSettings ik{.max_iterations = 40, .max_attempts = 4};
   int reach_dilation = 1;  ///< voxels of ReachBound's dilation
+  /// Polled before each pose's checks (thread-safe; may be empty): once it returns true, verify()
+  /// checks nothing more (unchecked poses stay unchecked and report no coverable point).
+  std::function<bool()> should_stop;
 };
 
 /// Counters of the verification work.
