@@ -2,17 +2,19 @@
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(robot)
-foreach(layer collision constraints reachability motion coverage placement io)
+foreach(layer collision constraints reachability motion coverage placement pipeline io)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
 endforeach()
 
+# The umbrella placecover::placecover: every library made by placecover_add_layer (the global
+# property PLACECOVER_LAYERS), exported with them as placecover::placecover.
 add_library(placecover_all INTERFACE)
 add_library(placecover::placecover ALIAS placecover_all)
-foreach(layer core geometry robot collision constraints reachability motion coverage placement io
-              io_plan)
-  if(TARGET placecover_${layer})
-    target_link_libraries(placecover_all INTERFACE placecover::${layer})
-  endif()
+set_target_properties(placecover_all PROPERTIES EXPORT_NAME placecover)
+get_property(_placecover_layers GLOBAL PROPERTY PLACECOVER_LAYERS)
+foreach(layer IN LISTS _placecover_layers)
+  target_link_libraries(placecover_all INTERFACE placecover::${layer})
 endforeach()
+install(TARGETS placecover_all EXPORT placecoverTargets)

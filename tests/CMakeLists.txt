@@ -1,8 +1,9 @@
 # One test binary per layer folder (tests/<layer>/CMakeLists.txt); tests/oracle holds the
 # orocos-KDL cross-check, a separate binary that never links OMPL.
-foreach(dir core geometry robot collision constraints reachability motion coverage placement io
+foreach(dir core geometry robot collision constraints reachability motion coverage placement pipeline io
             oracle cli report)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
+add_subdirectory(install)

@@ -1,15 +1,19 @@
 // `placecover plan SCENARIO.yaml [--seed N] [--threads N] [--out DIR]`.
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
 #include <optional>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
+#include "messages.hpp"
+#include "placecover/core/atomic_file.hpp"
 #include "placecover/io/bound.hpp"
 #include "placecover/io/scenario_run.hpp"
 #include "placecover/io/solution_json.hpp"
+#include "plan_list.hpp"
+#include "signals.hpp"
 #include "thread_limit.hpp"
 
 namespace placecover::app {
@@ -22,6 +26,7 @@ struct PlanOptions {
   std::string out;
   std::string mode;
   bool bound = false;
+  bool list = false;
 };
 
 void printSummary(const io::PreparedScenario& p, const placement::Solution& sol) {
@@ -56,7 +61,7 @@ void printSummary(const io::PreparedScenario& p, const placement::Solution& sol)
         sel.ilp_lower_bound, sel.ilp_status.empty() ? "-" : sel.ilp_status.c_str(),
         sel.pruned_placements);
   }
-  if (sol.covered.empty()) {
+  if (sol.covered.empty() && !sol.interrupted) {
     std::printf("no target point covered: %s\n", io::noCoverageReason(p, sol).c_str());
   }
 }
@@ -65,9 +70,12 @@ void printSummary(const io::PreparedScenario& p, const placement::Solution& sol)
 void addPlanCommand(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<PlanOptions>();
   auto* cmd = app.add_subcommand("plan", "plan base placements and coverage trajectories");
-  cmd->add_option("SCENARIO", opts->scenario, "scenario YAML")->required();
-  cmd->add_option("--seed", opts->seed, "random seed (default: the scenario's)");
-  cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)");
+  cmd->add_option("SCENARIO", opts->scenario, "scenario YAML (required unless --list)");
+  cmd->add_flag("--list", opts->list,
+                "list the registered strategies and every setting, then exit");
+  cmd->add_option("--seed", opts->seed, "random seed (default: the scenario's)")->check(kSeedCheck);
+  cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)")
+      ->check(kThreadsCheck);
   cmd->add_option("--mode", opts->mode,
                   "paper | best: override algorithm.mode (and reset selector, relation and "
                   "pruning to that mode's defaults)")
@@ -77,31 +85,44 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
                 "bound`, cached) and store it in solution.json");
   cmd->add_option("--out", opts->out, "output folder (default: out/<scenario name>)");
   cmd->callback([opts, &exit_code] {
+    if (opts->list) {
+      std::fputs(planListing().c_str(), stdout);
+      exit_code = kExitOk;
+      return;
+    }
+    if (opts->scenario.empty()) throw CLI::RequiredError("SCENARIO");
     const auto limit = limitThreads(opts->threads);
-    const bool tty = ::isatty(2) != 0;
     io::Scenario scenario = io::loadScenario(opts->scenario);
     if (!opts->mode.empty()) io::applyMode(scenario, opts->mode);
-    const std::string out = opts->out.empty() ? "out/" + scenario.name : opts->out;
-    const std::uint64_t seed = opts->seed.value_or(scenario.seed);
-    const auto status = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };
-    const io::PreparedScenario prepared = io::prepareScenario(std::move(scenario), seed, status);
-    std::fprintf(stderr, "%zu target points, %zu valid candidate poses\n", prepared.targets->size(),
-                 prepared.G.size());
-    const auto progress = [tty](const placement::Solution& s) {
-      std::fprintf(stderr, "%splacement %zu: coverage %.1f %% after %.1f s%s", tty ? "\r" : "",
-                   s.partials.size(), 100.0 * s.coverage(), s.total_s, tty ? "" : "\n");
-    };
-    const placement::Solution sol =
-        io::runPlanner(prepared, io::paperPlanners(prepared.scenario), progress);
-    if (tty) std::fprintf(stderr, "\n");
+    const std::string out = opts->out.empty() ? "out/" + safeFolderName(scenario.name) : opts->out;
     const auto file = std::filesystem::path(out) / "solution.json";
+    checkReplaceable(file);  // before the work, not after it
+    const std::uint64_t seed = opts->seed.value_or(scenario.seed);
+    const io::PreparedScenario prepared =
+        io::prepareScenario(std::move(scenario), seed, statusLine);
+    // From here on a signal keeps the work done (before, there is none: the default action).
+    std::optional<StopOnSignal> stop(std::in_place);
+    statusLine(std::to_string(prepared.targets->size()) + " target points, " +
+               std::to_string(prepared.G.size()) + " valid candidate poses");
+    placement::CombinedProgress progress = [](const placement::Solution& s) {
+      char line[96];
+      std::snprintf(line, sizeof(line), "placement %zu: coverage %.1f %% after %.1f s",
+                    s.partials.size(), 100.0 * s.coverage(), s.total_s);
+      progressLine(line);
+    };
+    progress.should_stop = StopOnSignal::check();
+    placement::Solution sol =
+        io::runPlanner(prepared, io::paperPlanners(prepared.scenario), progress);
+    endProgress();
+    if (StopOnSignal::requested()) sol.interrupted = true;
     nlohmann::json doc = io::solutionToJson(prepared, sol);
     std::optional<io::BoundResult> bound;
-    if (opts->bound) {
-      bound = io::computeBound(prepared, {}, status);
+    if (opts->bound && !sol.interrupted) {
+      bound = io::computeBound(prepared, {}, statusLine);
       doc["bound"] = io::boundSummaryJson(*bound);
     }
     io::writeJson(file, doc);
+    stop.reset();  // the work is kept: a signal now ends the process at once
     printSummary(prepared, sol);
     if (bound) {
       const auto& c = bound->full.cover;
@@ -111,6 +132,15 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
                   c.chosen.size(), c.lower_bound, bound->coverable_points);
     }
     std::printf("wrote %s\n", file.string().c_str());
+    if (StopOnSignal::requested()) {
+      std::fflush(stdout);
+      char kept[96];
+      std::snprintf(kept, sizeof(kept), "kept %zu partial solutions (coverage %.1f %%) in ",
+                    sol.partials.size(), 100.0 * sol.coverage());
+      statusLine("placecover: " + StopOnSignal::note() + ": " + kept + file.string());
+      exit_code = StopOnSignal::exitCode();
+      return;
+    }
     exit_code = kExitOk;
   });
 }

@@ -5,7 +5,8 @@ placecover_add_layer(io
   SOURCES yaml_util.cpp robot_config.cpp
   DEPS placecover::robot yaml-cpp)
 placecover_add_layer(io_plan
-  SOURCES scenario.cpp scenario_run.cpp solution_json.cpp report.cpp report_json.cpp
+  SOURCES scenario.cpp scenario_run.cpp config_json.cpp solution_json.cpp report.cpp report_json.cpp
           report_robot.cpp evaluation.cpp bound.cpp
-  DEPS placecover::io placecover::placement placecover::collision nlohmann_json::nlohmann_json
+  DEPS placecover::io placecover::pipeline placecover::placement placecover::collision
+       nlohmann_json::nlohmann_json
   PRIVATE_DEPS PkgConfig::TINYXML2)

@@ -3,11 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "placecover/core/error.hpp"
+#include "placecover/core/limits.hpp"
 #include "placecover/geometry/se3.hpp"
 #include "placecover/io/robot_config.hpp"
+#include "placecover/io/scenario_run.hpp"
 #include "placecover/io/yaml_util.hpp"
+#include "placecover/pipeline/settings.hpp"
+#include "placecover/reachability/direction_set.hpp"
 
 namespace placecover::io {
 
@@ -27,6 +32,47 @@ int atLeast(const YamlNode& n, const std::string& key, int fallback, int lo) {
   const int v = n.getInt(key, fallback);
   if (v < lo) n[key].fail("must be >= " + std::to_string(lo) + ", got " + std::to_string(v));
   return v;
+}
+
+// A count in full up to 1e15, else like 8e+18 (a double: counts may be astronomical).
+std::string fmtCount(double v) {
+  std::ostringstream out;
+  if (v == std::floor(v) && std::abs(v) < 1e15) {
+    out << static_cast<long long>(v);
+  } else {
+    out << v;
+  }
+  return out.str();
+}
+
+// Poses placement::gridPoses makes of @p r (the same count, in double: never overflows).
+double gridPoseCount(const placement::GroundRegion& r) {
+  const double nx = std::floor((r.max.x() - r.min.x()) / r.spacing + 1e-9) + 1.0;
+  const double ny = std::floor((r.max.y() - r.min.y()) / r.spacing + 1e-9) + 1.0;
+  return nx * ny * r.yaw_count;
+}
+
+double candidatePoseCount(const Scenario& s) {
+  auto n = static_cast<double>(s.explicit_poses.size());
+  for (const auto& r : s.regions) n += gridPoseCount(r);
+  return n;
+}
+
+std::string poseLimit(double n) {
+  return fmtCount(n) + " candidate poses in all are above the limit of " +
+         std::to_string(limits::kMaxCandidatePoses) + " (docs/limits.md)";
+}
+
+// The memory the candidate poses, target points and their reachability relation (one bit per
+// pair, a working copy) take: refused when above what the machine has.
+void checkJobSize(const YamlNode& root, const Scenario& s) {
+  const double poses = candidatePoseCount(s);
+  const double points = s.algorithm.target_points;
+  const double words = std::ceil(points / 64.0);
+  const double bytes = poses * 256.0 + points * 112.0 + 2.0 * poses * words * 8.0;
+  limits::checkMemory(bytes, root.file(),
+                      "a job of " + fmtCount(poses) + " candidate poses (placements) x " +
+                          fmtCount(points) + " target points (algorithm.target_points)");
 }
 
 // A `box`, `mesh` or `rectangle` shape, posed by xyz/rpy, in the world frame.
@@ -119,6 +165,9 @@ void readPlacements(const YamlNode& root, Scenario& s) {
   if (p.has("poses")) {
     const YamlNode poses = p["poses"];
     if (!poses.isSequence()) poses.fail("expected a list of [x, y, yaw]");
+    if (poses.size() > limits::kMaxCandidatePoses) {
+      poses.fail(poseLimit(static_cast<double>(poses.size())));
+    }
     for (std::size_t i = 0; i < poses.size(); ++i) {
       const Eigen::Vector3d v = poses.at(i).asVector3();
       poses.at(i).warnIfDegrees(v.z());
@@ -140,6 +189,10 @@ void readPlacements(const YamlNode& root, Scenario& s) {
       r.yaw_offset = g.getDouble("yaw_offset", 0.0);
       if (g.has("yaw_offset")) g["yaw_offset"].warnIfDegrees(r.yaw_offset);
       s.regions.push_back(r);
+      if (candidatePoseCount(s) > static_cast<double>(limits::kMaxCandidatePoses)) {
+        g.fail(fmtCount(gridPoseCount(r)) +
+               " poses (positions x yaw_count): " + poseLimit(candidatePoseCount(s)));
+      }
     }
   }
   if (s.explicit_poses.empty() && s.regions.empty()) {
@@ -147,143 +200,143 @@ void readPlacements(const YamlNode& root, Scenario& s) {
   }
 }
 
-std::string oneOf(const YamlNode& n, const std::string& key, const std::string& fallback,
-                  const std::vector<std::string>& names) {
-  std::string v = n.getString(key, fallback);
-  if (std::find(names.begin(), names.end(), v) == names.end()) {
-    std::string list;
-    for (const auto& name : names) list += (list.empty() ? "" : " | ") + name;
-    n[key].fail("unknown name '" + v + "' (expected " + list + ")");
-  }
-  return v;
+// "-1.000000" as before for ordinary values, "1e-07" for tiny or huge ones.
+std::string gotText(double v) {
+  const double a = std::abs(v);
+  if (a == 0.0 || (a >= 1e-4 && a < 1e15)) return std::to_string(v);
+  std::ostringstream out;
+  out << v;
+  return out.str();
 }
 
-// mode, selector, relation and the verified relation's settings (docs/scenario-format.md).
-void readStrategy(const YamlNode& a, AlgorithmSettings& al) {
-  al.mode = oneOf(a, "mode", al.mode, {"paper", "best"});
-  const bool paper = al.mode == "paper";
-  al.selector = oneOf(a, "selector", paper ? "greedy" : "lazy", {"greedy", "lazy", "ilp"});
-  const std::string map_relation = al.orientation_aware ? "map_oriented" : "map";
-  al.relation =
-      oneOf(a, "relation", paper ? map_relation : "verified", {"map", "map_oriented", "verified"});
-  if (a.has("orientation_aware") && al.relation != "verified" && al.relation != map_relation) {
-    a["relation"].fail("contradicts orientation_aware");
-  }
-  if (paper && (al.selector != "greedy" || al.relation == "verified")) {
-    a["mode"].fail("paper uses selector greedy with relation map or map_oriented");
-  }
-  if (al.selector != "greedy" && al.relation != "verified") {
-    a["selector"].fail(al.selector + " needs relation verified, got " + al.relation);
-  }
-  al.improve = oneOf(a, "improve", paper ? "none" : al.improve, {"none", "ilp"});
-  if (al.improve != "none" && al.relation != "verified") {
-    a["improve"].fail(al.improve + " needs relation verified, got " + al.relation);
-  }
-  al.edges = oneOf(a, "edges", paper ? "birrt_eager" : al.edges, {"birrt_eager", "birrt_lazy"});
-  al.tour = oneOf(a, "tour", paper ? "mst" : al.tour, {"mst", "exact_2opt"});
-  al.shortcut_cost =
-      oneOf(a, "shortcut_cost", paper ? "joint" : al.shortcut_cost, {"joint", "tool"});
-  if (paper && al.shortcut_cost != "joint") {
-    a["shortcut_cost"].fail("mode paper shortcuts by joint-space length (joint)");
-  }
-  al.prune_guards = a.getBool("prune_guards", !paper && al.prune_guards);
-  if (paper && (al.edges != "birrt_eager" || al.tour != "mst" || al.prune_guards)) {
-    a["mode"].fail("paper uses edges birrt_eager, tour mst and no guard pruning");
-  }
-  al.reach_dilation = atLeast(a, "reach_dilation", al.reach_dilation, 0);
-  if (al.reach_dilation > 8) a["reach_dilation"].fail("must be <= 8");
-  al.verify_ik_attempts = atLeast(a, "verify_ik_attempts", al.verify_ik_attempts, 1);
-  if (al.verify_ik_attempts > 1000) a["verify_ik_attempts"].fail("must be <= 1000");
-  al.prune_redundant = a.getBool("prune_redundant", !paper && al.prune_redundant);
-  if (paper && al.prune_redundant) a["prune_redundant"].fail("mode paper does not prune");
-  al.ilp_time_limit = positive(a, "ilp_time_limit", al.ilp_time_limit);
+// One setting from its YAML key, checked against its row of the settings table.
+void readSetting(const YamlNode& section, const pipeline::Setting& s) {
+  const YamlNode v = section[std::string(s.info->key)];
+  const auto range = [&](double x, const std::string& shown) {
+    const std::string what = pipeline::checkRange(*s.info, x);
+    if (!what.empty()) v.fail(what + ", got " + shown);
+  };
+  std::visit(
+      [&](auto* p) {
+        using T = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, std::string>) {
+          *p = v.asString();
+          const auto names = pipeline::allowedNames(*s.info);
+          if (!names.empty() && std::find(names.begin(), names.end(), *p) == names.end()) {
+            std::string list;
+            for (const auto& name : names) list += (list.empty() ? "" : " | ") + name;
+            v.fail("unknown name '" + *p + "' (expected " + list + ")");
+          }
+        } else if constexpr (std::is_same_v<T, bool>) {
+          *p = v.asBool();
+        } else if constexpr (std::is_same_v<T, double>) {
+          *p = v.asDouble();
+          range(*p, gotText(*p));
+        } else if constexpr (std::is_same_v<T, int>) {
+          *p = v.asInt();
+          range(*p, std::to_string(*p));
+        } else {
+          *p = v.asUint64();
+          range(static_cast<double>(*p), std::to_string(*p));
+        }
+      },
+      s.ref);
 }
 
-void readSettings(const YamlNode& root, Scenario& s) {
-  if (root.has("task")) {
-    const YamlNode t = root["task"];
-    t.allowOnly({"coverage_radius", "normal_tolerance", "standoff", "clearance"});
-    s.task.coverage_radius = positive(t, "coverage_radius", s.task.coverage_radius);
-    s.task.normal_tolerance = positive(t, "normal_tolerance", s.task.normal_tolerance);
-    if (s.task.normal_tolerance > std::numbers::pi) {
-      t["normal_tolerance"].fail("must be <= pi");
-    }
-    s.task.standoff = t.getDouble("standoff", s.task.standoff);
-    if (s.task.standoff < 0) t["standoff"].fail("must be >= 0");
-    s.clearance_given = t.has("clearance");
-    s.task.clearance = t.getDouble("clearance", s.task.clearance);  // finite (asDouble)
-    if (!(s.task.clearance >= 0.0)) {
-      t["clearance"].fail("must be >= 0, got " + std::to_string(s.task.clearance));
-    }
+// The keys of @p section in the settings table (plus io's own, e.g. reachability.path).
+std::vector<std::string> sectionKeys(std::vector<pipeline::Setting>& settings,
+                                     std::string_view section) {
+  std::vector<std::string> keys;
+  for (const auto& s : settings) {
+    if (s.info->section == section) keys.emplace_back(s.info->key);
+  }
+  if (section == "reachability") keys.emplace_back("path");
+  return keys;
+}
+
+// seed, task, algorithm and reachability: every key of the settings table
+// (pipeline/settings.hpp); a given algorithm.mode first sets that mode's defaults.
+void readConfig(const YamlNode& root, pipeline::PlannerConfig& c) {
+  std::vector<pipeline::Setting> settings = pipeline::settingsOf(c);
+  for (const char* name : {"task", "algorithm", "reachability"}) {
+    if (root.has(name)) root[name].allowOnly(sectionKeys(settings, name));
   }
   if (root.has("algorithm")) {
     const YamlNode a = root["algorithm"];
-    a.allowOnly({"target_points",
-                 "lambda",
-                 "orientation_aware",
-                 "n_guards",
-                 "f_max",
-                 "edge_time_limit",
-                 "simplification_steps",
-                 "max_placements",
-                 "coverage_target",
-                 "edge_max_samples",
-                 "edge_check_step",
-                 "mode",
-                 "selector",
-                 "relation",
-                 "improve",
-                 "edges",
-                 "tour",
-                 "shortcut_cost",
-                 "prune_guards",
-                 "reach_dilation",
-                 "verify_ik_attempts",
-                 "prune_redundant",
-                 "ilp_time_limit"});
-    auto& al = s.algorithm;
-    al.target_points = atLeast(a, "target_points", al.target_points, 1);
-    al.lambda = a.getDouble("lambda", al.lambda);
-    if (al.lambda < 0.0 || al.lambda >= 1.0) a["lambda"].fail("must be in [0, 1)");
-    al.orientation_aware = a.getBool("orientation_aware", al.orientation_aware);
-    al.n_guards = atLeast(a, "n_guards", al.n_guards, 1);
-    al.f_max = atLeast(a, "f_max", al.f_max, 1);
-    al.edge_time_limit = positive(a, "edge_time_limit", al.edge_time_limit);
-    al.simplification_steps = atLeast(a, "simplification_steps", al.simplification_steps, 0);
-    al.max_placements = atLeast(a, "max_placements", al.max_placements, 0);
-    al.coverage_target = a.getDouble("coverage_target", al.coverage_target);
-    if (!(al.coverage_target > 0.0 && al.coverage_target <= 1.0)) {
-      a["coverage_target"].fail("must be in (0, 1]");
+    for (const auto& s : settings) {
+      if (s.info->section == "algorithm" &&
+          (s.info->key == "orientation_aware" || s.info->key == "mode") &&
+          a.has(std::string(s.info->key))) {
+        readSetting(a, s);
+      }
     }
-    if (a.has("edge_max_samples")) al.edge_max_samples = a["edge_max_samples"].asUint64();
-    al.edge_check_step = positive(a, "edge_check_step", al.edge_check_step);
-    readStrategy(a, al);
+    if (a.has("mode")) pipeline::applyMode(c, c.algorithm.mode, true);
   }
+  for (const auto& s : settings) {
+    const std::string key(s.info->key);
+    if (s.info->section.empty()) {
+      if (root.has(key)) readSetting(root, s);
+    } else if (const std::string name(s.info->section); root.has(name) && root[name].has(key)) {
+      readSetting(root[name], s);
+    }
+  }
+  const pipeline::ConfigProblem p = pipeline::checkConfig(c);
+  if (!p.key.empty()) {
+    const std::size_t dot = p.key.find('.');
+    const std::string name = p.key.substr(0, dot);
+    if (dot == std::string::npos || !root.has(name)) root.fail(p.key + ": " + p.what);
+    root[name][p.key.substr(dot + 1)].fail(p.what);
+  }
+}
+
+void readSettings(const YamlNode& root, Scenario& s) {
+  pipeline::PlannerConfig c = plannerConfig(s);
+  readConfig(root, c);
+  s.seed = c.seed;
+  s.task = c.task;
+  s.algorithm = c.algorithm;
+  auto& rs = s.reachability;
+  rs.resolution = c.map.resolution;
+  rs.samples = c.map.samples;
+  rs.directions = c.map.directions;
+  rs.seed = c.map.seed;
+  s.clearance_given = root.has("task") && root["task"].has("clearance");
   if (root.has("reachability")) {
     const YamlNode r = root["reachability"];
-    r.allowOnly({"path", "resolution", "samples", "directions", "seed"});
-    auto& rs = s.reachability;
-    if (r.has("path")) rs.path = r.dir() / r["path"].asString();
-    rs.resolution = positive(r, "resolution", rs.resolution);
-    if (r.has("samples")) rs.samples = r["samples"].asUint64();
-    rs.directions = atLeast(r, "directions", rs.directions, 1);
-    if (r.has("seed")) rs.seed = r["seed"].asUint64();
+    if (r.has("path")) {
+      rs.path = r.dir() / r["path"].asString();
+      std::error_code ec;
+      // A missing map is reported when it is loaded; anything else that is not a regular file
+      // of at most limits::kMaxMapFileBytes is refused now.
+      if (std::filesystem::exists(rs.path, ec)) {
+        try {
+          limits::checkInputFile(rs.path, limits::kMaxMapFileBytes, "the map file");
+        } catch (const ParseError& e) {
+          r["path"].fail(e.what());
+        }
+      }
+    }
     rs.resolution_given = r.has("resolution");
     rs.samples_given = r.has("samples");
     rs.directions_given = r.has("directions");
     rs.seed_given = r.has("seed");
   }
-  if (root.has("seed")) s.seed = root["seed"].asUint64();
+  checkJobSize(root, s);
 }
 
 }  // namespace
 
 Scenario loadScenario(const std::filesystem::path& path) {
-  const YamlNode root = YamlNode::loadFile(path);
+  return loadScenarioText(limits::readInputFile(path, limits::kMaxTextFileBytes), path);
+}
+
+Scenario loadScenarioText(const std::string& text, const std::filesystem::path& path) {
+  const YamlNode root = YamlNode::loadText(text, path.string());
   root.allowOnly({"name", "robot", "seed", "environment", "targets", "placements", "task",
                   "algorithm", "reachability"});
   Scenario s;
   s.file = path;
+  s.text = text;
   s.name = root.getString("name", path.parent_path().filename().string());
   s.robot_file = root.dir() / root["robot"].asString();
   std::error_code ec;

@@ -6,9 +6,7 @@
 
 #include "placecover/core/error.hpp"
 #include "placecover/core/timer.hpp"
-#include "placecover/coverage/birrt_edge_solver.hpp"
-#include "placecover/coverage/guard_graph.hpp"
-#include "placecover/geometry/surface_sampling.hpp"
+#include "placecover/pipeline/registry.hpp"
 #include "placecover/reachability/map_build.hpp"
 #include "placecover/reachability/map_cache.hpp"
 #include "placecover/reachability/map_file.hpp"
@@ -16,15 +14,10 @@
 namespace placecover::io {
 
 namespace {
-constexpr std::uint64_t kTargetStream = 0x7a46;
-
 std::shared_ptr<const coverage::TargetPoints> sampleTargets(const Scenario& s, std::uint64_t seed) {
   geometry::TriangleMesh all;
   for (const auto& t : s.targets) all.append(t.mesh);
-  Rng rng(deriveSeed(seed, {kTargetStream}));
-  const auto samples =
-      geometry::sampleSurface(all, static_cast<std::size_t>(s.algorithm.target_points), rng);
-  return std::make_shared<const coverage::TargetPoints>(samples.points, samples.normals);
+  return pipeline::sampleTargets(all, s.algorithm.target_points, seed);
 }
 
 std::string fmtNum(double v) {
@@ -84,16 +77,11 @@ PreparedScenario prepareScenario(Scenario scenario, std::uint64_t seed,
   p.seed = seed;
   p.scenario = std::move(scenario);
   const Scenario& s = p.scenario;
-  p.collision = std::make_shared<const collision::CollisionModel>(s.robot, s.environment);
-  constraints::ValidatorSettings vs;
-  vs.environment_clearance = s.task.clearance;
-  p.validator = std::make_shared<const constraints::StateValidator>(s.robot, p.collision, vs);
-
   std::vector<Eigen::Isometry3d> poses = s.explicit_poses;
   const auto grid = placement::gridPoses(s.regions);
   poses.insert(poses.end(), grid.begin(), grid.end());
-  p.candidates_total = poses.size();
-  p.G = placement::filterByTransport(*p.validator, poses);
+  static_cast<pipeline::PreparedProblem&>(p) =
+      pipeline::prepareWorld(s.robot, s.environment, poses, s.task);
   if (p.G.empty()) {
     throw ParseError(s.file.string(), "none of the " + std::to_string(poses.size()) +
                                           " placements is valid with the robot in its transport "
@@ -135,75 +123,36 @@ PreparedScenario reseedScenario(const PreparedScenario& prepared, std::uint64_t 
   return p;
 }
 
+pipeline::PlannerConfig plannerConfig(const Scenario& s) {
+  pipeline::PlannerConfig c;
+  c.seed = s.seed;
+  c.task = s.task;
+  c.algorithm = s.algorithm;
+  c.map = {s.reachability.resolution, s.reachability.samples, s.reachability.directions,
+           s.reachability.seed};
+  return c;
+}
+
 coverage::CoveragePlanners paperPlanners(const Scenario& s) {
-  coverage::CoveragePlanners planners;
-  coverage::RandomGuardSettings gs;
-  gs.n_guards = s.algorithm.n_guards;
-  gs.f_max = s.algorithm.f_max;
-  planners.guards = std::make_shared<const coverage::RandomGuardSampler>(gs);
-  coverage::BiRrtEdgeSettings es;
-  es.time_limit = s.algorithm.edge_time_limit;
-  es.simplification_steps = s.algorithm.simplification_steps;
-  es.max_samples = s.algorithm.edge_max_samples;
-  es.revalidation_step = s.algorithm.edge_check_step;
-  es.shortcut_tool_cost = s.algorithm.shortcut_cost == "tool";
-  planners.edges = std::make_shared<const coverage::BiRrtEdgeSolver>(es);
-  if (s.algorithm.tour == "exact_2opt") {
-    planners.tour = std::make_shared<const coverage::ExactLocalTourSolver>();
-  } else {
-    planners.tour = std::make_shared<const coverage::MstTourSolver>();
-  }
-  if (s.algorithm.edges == "birrt_lazy") {
-    planners.strategy = std::make_shared<const coverage::LazyEdgeStrategy>();
-  } else {
-    planners.strategy = std::make_shared<const coverage::EagerEdgeStrategy>();
-  }
-  planners.prune_guards = s.algorithm.prune_guards;
-  return planners;
+  return pipeline::makePlanners(plannerConfig(s));
 }
 
 placement::CombinedSettings combinedSettings(const Scenario& s, std::uint64_t seed) {
-  placement::CombinedSettings cs;
-  cs.task = s.task;
-  cs.relation.lambda = s.algorithm.lambda;
-  cs.relation.use_orientation = s.algorithm.relation == "map_oriented";
-  cs.seed = seed;
-  cs.max_placements = s.algorithm.max_placements;
-  cs.coverage_target = s.algorithm.coverage_target;
-  return cs;
+  pipeline::PlannerConfig c = plannerConfig(s);
+  c.seed = seed;
+  return pipeline::combinedSettings(c);
 }
 
 placement::Solution runPlanner(const PreparedScenario& p,
                                const coverage::CoveragePlanners& planners,
                                const placement::CombinedProgress& progress) {
-  placement::CombinedProblem problem;
-  problem.validator = p.validator;
-  problem.targets = p.targets.get();
-  problem.G = p.G;
-  problem.map = p.map.get();
-  const AlgorithmSettings& al = p.scenario.algorithm;
-  const placement::CombinedSettings cs = combinedSettings(p.scenario, p.seed);
-  if (al.relation != "verified") {
-    placement::Solution sol = placement::planCombined(
-        problem, cs, planners, placement::GreedyPlacementSelector(), progress);
-    sol.selection.relation = al.relation;
-    return sol;
-  }
-  return placement::planVerified(problem, cs, verifiedSettings(p.scenario), planners, progress);
+  pipeline::PlannerConfig c = plannerConfig(p.scenario);
+  c.seed = p.seed;
+  return pipeline::plan(p, c, planners, progress);
 }
 
 placement::VerifiedPlanSettings verifiedSettings(const Scenario& s) {
-  const AlgorithmSettings& al = s.algorithm;
-  placement::VerifiedPlanSettings vs;
-  vs.selector = al.selector == "ilp"      ? placement::SelectorKind::kIlp
-                : al.selector == "greedy" ? placement::SelectorKind::kGreedy
-                                          : placement::SelectorKind::kLazy;
-  vs.improve = al.improve == "ilp" ? placement::ImproveKind::kIlp : placement::ImproveKind::kNone;
-  vs.verify.reach_dilation = al.reach_dilation;
-  vs.verify.ik.max_attempts = al.verify_ik_attempts;
-  vs.prune_redundant = al.prune_redundant;
-  vs.ilp_time_limit_s = al.ilp_time_limit;
-  return vs;
+  return pipeline::verifiedSettings(s.algorithm);
 }
 
 namespace {
@@ -266,21 +215,13 @@ std::string noCoverageReason(const PreparedScenario& p, const placement::Solutio
 }
 
 void applyMode(Scenario& s, const std::string& mode) {
-  AlgorithmSettings& al = s.algorithm;
   if (mode != "paper" && mode != "best") {
     throw InvalidArgument("--mode: expected paper or best, got '" + mode + "'");
   }
-  al.mode = mode;
-  const bool paper = mode == "paper";
-  al.selector = paper ? "greedy" : "lazy";
-  al.relation = paper ? (al.orientation_aware ? "map_oriented" : "map") : "verified";
-  al.prune_redundant = !paper;
-  al.improve = paper ? "none" : "ilp";
-  al.edges = paper ? "birrt_eager" : "birrt_lazy";
-  al.tour = paper ? "mst" : "exact_2opt";
-  al.shortcut_cost = paper ? "joint" : "tool";
-  al.prune_guards = !paper;
-  if (!s.clearance_given) s.task.clearance = paper ? 0.0 : kBestModeClearance;
+  pipeline::PlannerConfig c = plannerConfig(s);
+  pipeline::applyMode(c, mode, s.clearance_given);
+  s.algorithm = c.algorithm;
+  s.task = c.task;
 }
 
 }  // namespace placecover::io

@@ -9,6 +9,7 @@
 
 #include "placecover/collision/collision_model.hpp"
 #include "placecover/coverage/coverage_types.hpp"
+#include "placecover/pipeline/config.hpp"
 #include "placecover/placement/candidates.hpp"
 #include "placecover/robot/robot_model.hpp"
 
@@ -24,38 +25,8 @@ struct TargetSurface {
   bool obstacle = false;
 };
 
-/// Algorithm parameters (the paper's names; units in the comments).
-struct AlgorithmSettings {
-  int target_points = 1200;  ///< |T|
-  double lambda = 0.05;      ///< reachability-map quality threshold in [0, 1)
-  /// Algorithm 2 queries the map by position only, as in the paper (false), or with the tool
-  /// facing the surface (true; needs a densely sampled map).
-  bool orientation_aware = false;
-  int n_guards = 10;                       ///< guard candidates per sampled point
-  int f_max = 10;                          ///< consecutive guard failures before stopping
-  double edge_time_limit = 1.0;            ///< s, per BiRRT edge
-  int simplification_steps = 0;            ///< OMPL shortcutting effort (0: OMPL's default)
-  int max_placements = 0;                  ///< 0: no limit
-  double coverage_target = 1.0;            ///< stop at this fraction of the points (1: all)
-  std::uint64_t edge_max_samples = 20000;  ///< BiRRT sample budget per edge (0: time only)
-  double edge_check_step = 0.01;           ///< rad or m: dense re-validation step of edge paths
-  /// "paper": the published method bit for bit (map relation, greedy); "best" (default): the
-  /// verified relation with the lazy greedy selector and redundancy pruning.
-  std::string mode = "best";
-  std::string selector = "lazy";      ///< greedy | lazy | ilp (mode paper: greedy)
-  std::string relation = "verified";  ///< map | map_oriented | verified (mode paper: map*)
-  std::string improve = "ilp";        ///< none | ilp: set-cover step after the greedy (verified)
-  std::string edges = "birrt_lazy";   ///< birrt_eager (every pair, paper) | birrt_lazy
-  std::string tour = "exact_2opt";    ///< mst (paper) | exact_2opt
-  bool prune_guards = true;           ///< drop redundant guards before edges (mode best)
-  int reach_dilation = 1;             ///< voxels added to the map's reach bound (verified)
-  int verify_ik_attempts = 4;         ///< IK attempts per verified pair
-  bool prune_redundant = true;        ///< drop redundant partial solutions (mode best)
-  double ilp_time_limit = 10.0;       ///< s, CBC limit of selector ilp
-  /// joint (paper) | tool (best): edge shortcuts must shorten the joint-space path or the tool
-  /// path (the length the tour uses).
-  std::string shortcut_cost = "tool";
-};
+/// Algorithm parameters (pipeline::AlgorithmConfig: the one definition, with units).
+using AlgorithmSettings = pipeline::AlgorithmConfig;
 
 /// How to obtain the reachability map.
 struct ReachabilitySource {
@@ -72,13 +43,13 @@ struct ReachabilitySource {
   bool seed_given = false;
 };
 
-/// Environment clearance (m) of mode best when the scenario sets no task.clearance.
-inline constexpr double kBestModeClearance = 0.01;
+using pipeline::kBestModeClearance;
 
 /// A loaded, validated scenario.
 struct Scenario {
   std::string name;
   std::filesystem::path file;
+  std::string text;  ///< the scenario file as read (solution.json keeps it)
   std::filesystem::path robot_file;
   std::shared_ptr<const robot::RobotModel> robot;
   /// World frame: the `environment` items, then the solid targets (TargetSurface::obstacle).
@@ -99,5 +70,12 @@ struct Scenario {
 /// files, unknown keys, wrong types, non-finite or out-of-range values, empty targets, no
 /// placement given.
 Scenario loadScenario(const std::filesystem::path& path);
+
+/// Loads a scenario from its YAML @p text, as loadScenario(@p path) would from a file holding
+/// that text: relative files (robot config, meshes, map) resolve against @p path's folder and
+/// errors name @p path (the file itself need not exist). Used by `placecover report` to rebuild
+/// the scenario a plan recorded in solution.json (`inputs.scenario.text`).
+/// @throws ParseError as loadScenario; also for malformed or empty @p text
+Scenario loadScenarioText(const std::string& text, const std::filesystem::path& path);
 
 }  // namespace placecover::io

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "placecover/io/scenario.hpp"
+#include "placecover/pipeline/problem.hpp"
 #include "placecover/placement/combined_planner.hpp"
 #include "placecover/placement/verified_planner.hpp"
 #include "placecover/reachability/reachability_map.hpp"
@@ -15,15 +16,10 @@
 namespace placecover::io {
 
 /// A scenario ready to plan: everything built once and shared read-only.
-struct PreparedScenario {
+/// The pipeline::PreparedProblem part is what the planner sees; the rest is where it came from.
+struct PreparedScenario : pipeline::PreparedProblem {
   Scenario scenario;
   std::uint64_t seed = 1;
-  std::shared_ptr<const collision::CollisionModel> collision;
-  std::shared_ptr<const constraints::StateValidator> validator;
-  std::size_t candidates_total = 0;  ///< |G| before the transport-configuration filter
-  std::vector<Eigen::Isometry3d> G;  ///< valid candidate poses
-  std::shared_ptr<const coverage::TargetPoints> targets;
-  std::shared_ptr<const reachability::ReachabilityMap> map;
   bool map_from_cache = false;
   std::string map_file;
   double map_seconds = 0.0;      ///< loading or building the map (s)
@@ -42,9 +38,10 @@ PreparedScenario prepareScenario(Scenario scenario, std::uint64_t seed,
 /// collision model, validator, candidate poses and map are shared with @p prepared.
 PreparedScenario reseedScenario(const PreparedScenario& prepared, std::uint64_t seed);
 
-/// The planner pieces with the scenario's settings: Algorithm 4 guard sampler (optionally pruned),
-/// BiRRT (OMPL RRTConnect) edges with shortening planned eagerly or lazily, MST-preorder or
-/// exact / 2-opt tour.
+/// The scenario's settings as the pipeline's one config tree (seed: the scenario's).
+pipeline::PlannerConfig plannerConfig(const Scenario& scenario);
+
+/// The planner pieces the scenario's settings name (pipeline::makePlanners).
 coverage::CoveragePlanners paperPlanners(const Scenario& scenario);
 
 /// Settings of Algorithm 1 from the scenario.
@@ -65,8 +62,7 @@ void applyMode(Scenario& scenario, const std::string& mode);
 /// but no edge connected them to the transport configuration).
 std::string noCoverageReason(const PreparedScenario& prepared, const placement::Solution& solution);
 
-/// Runs Algorithm 1 on a prepared scenario: planCombined for the map relations (mode paper),
-/// planVerified for the verified relation (mode best).
+/// pipeline::plan() on a prepared scenario with @p planners, for its seed.
 placement::Solution runPlanner(const PreparedScenario& prepared,
                                const coverage::CoveragePlanners& planners,
                                const placement::CombinedProgress& progress = {});

@@ -1,0 +1,7 @@
+# The composition root: Problem + PlannerConfig -> Solution, and the strategy registry. Every file
+# in strategies/ is one registered strategy (see strategies.def).
+file(GLOB PLACECOVER_STRATEGY_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/strategies/*.cpp)
+placecover_add_layer(pipeline
+  SOURCES config.cpp settings.cpp registry.cpp problem.cpp ${PLACECOVER_STRATEGY_SOURCES}
+  DEPS placecover::placement)

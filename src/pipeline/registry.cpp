@@ -1,0 +1,78 @@
+#include "placecover/pipeline/registry.hpp"
+
+#include <algorithm>
+
+#include "placecover/core/error.hpp"
+
+namespace placecover::pipeline {
+
+// The factories of src/pipeline/strategies/.
+#define PLACECOVER_GUARDS(name, factory, description) \
+  std::shared_ptr<const coverage::GuardSampler> factory(const PlannerConfig&);
+#define PLACECOVER_EDGES(name, factory, description) EdgePieces factory(const PlannerConfig&);
+#define PLACECOVER_TOUR(name, factory, description) \
+  std::shared_ptr<const coverage::TourSolver> factory(const PlannerConfig&);
+#define PLACECOVER_CHOICE(kind, name, description)
+#include "strategies.def"
+#undef PLACECOVER_GUARDS
+#undef PLACECOVER_EDGES
+#undef PLACECOVER_TOUR
+#undef PLACECOVER_CHOICE
+
+const std::vector<StrategyInfo>& strategies() {
+  static const std::vector<StrategyInfo> kAll = [] {
+    std::vector<StrategyInfo> all = {
+#define PLACECOVER_GUARDS(name, factory, description) {"guards", name, description, &factory},
+#define PLACECOVER_EDGES(name, factory, description) \
+  {"edges", name, description, nullptr, &factory},
+#define PLACECOVER_TOUR(name, factory, description) \
+  {"tour", name, description, nullptr, nullptr, &factory},
+#define PLACECOVER_CHOICE(kind, name, description) {kind, name, description},
+#include "strategies.def"
+#undef PLACECOVER_GUARDS
+#undef PLACECOVER_EDGES
+#undef PLACECOVER_TOUR
+#undef PLACECOVER_CHOICE
+    };
+    const std::vector<std::string_view> order = {"guards",   "edges",    "tour",
+                                                 "relation", "selector", "improve"};
+    std::stable_sort(all.begin(), all.end(), [&](const StrategyInfo& a, const StrategyInfo& b) {
+      return std::find(order.begin(), order.end(), a.kind) <
+             std::find(order.begin(), order.end(), b.kind);
+    });
+    return all;
+  }();
+  return kAll;
+}
+
+std::vector<std::string> strategyNames(std::string_view kind) {
+  std::vector<std::string> names;
+  for (const StrategyInfo& s : strategies()) {
+    if (s.kind == kind) names.emplace_back(s.name);
+  }
+  return names;
+}
+
+const StrategyInfo& findStrategy(std::string_view kind, std::string_view name) {
+  for (const StrategyInfo& s : strategies()) {
+    if (s.kind == kind && s.name == name) return s;
+  }
+  std::string list;
+  for (const auto& n : strategyNames(kind)) list += (list.empty() ? "" : " | ") + n;
+  throw InvalidArgument("unknown " + std::string(kind) + " '" + std::string(name) + "' (expected " +
+                        list + ")");
+}
+
+coverage::CoveragePlanners makePlanners(const PlannerConfig& config) {
+  const AlgorithmConfig& al = config.algorithm;
+  coverage::CoveragePlanners planners;
+  planners.guards = findStrategy("guards", al.guards).guards(config);
+  EdgePieces edges = findStrategy("edges", al.edges).edges(config);
+  planners.edges = std::move(edges.solver);
+  planners.strategy = std::move(edges.strategy);
+  planners.tour = findStrategy("tour", al.tour).tour(config);
+  planners.prune_guards = al.prune_guards;
+  return planners;
+}
+
+}  // namespace placecover::pipeline
