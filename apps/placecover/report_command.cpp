@@ -4,8 +4,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "commands.hpp"
+#include "placecover/core/limits.hpp"
 #include "placecover/io/report.hpp"
 
 #ifndef PLACECOVER_VIEWER_BUNDLE
@@ -44,6 +46,8 @@ void addReportCommand(CLI::App& app, int& exit_code) {
         opts->out.empty() ? input.parent_path() / "report.html" : std::filesystem::path(opts->out);
     io::ReportOptions options;
     options.scenario = opts->scenario;
+    options.warn = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+    limits::checkInputFile(input, limits::kMaxTextFileBytes);  // no device, FIFO or huge file
     io::writeReport(input, out, viewerBundle(), options);
     std::error_code ec;
     const auto bytes = std::filesystem::file_size(out, ec);

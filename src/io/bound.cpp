@@ -9,6 +9,7 @@
 #include "placecover/core/error.hpp"
 #include "placecover/core/hash.hpp"
 #include "placecover/core/timer.hpp"
+#include "placecover/core/version.hpp"
 #include "placecover/io/solution_json.hpp"
 
 namespace placecover::io {
@@ -272,6 +273,8 @@ nlohmann::json boundToJson(const PreparedScenario& p, const BoundResult& r) {
   doc["full"] = coverJson(p, f);
   if (r.partial) doc["partial"] = coverJson(p, *r.partial);
   doc["config"] = configToJson(p.scenario);
+  doc["placecover_version"] = kVersion;
+  doc["inputs"] = inputsToJson(p.scenario, false);
   return doc;
 }
 

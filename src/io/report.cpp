@@ -6,6 +6,8 @@
 
 #include "placecover/core/atomic_file.hpp"
 #include "placecover/core/error.hpp"
+#include "placecover/core/log.hpp"
+#include "placecover/io/solution_json.hpp"
 #include "report_internal.hpp"
 
 namespace placecover::io {
@@ -35,26 +37,130 @@ json poseJson(const Eigen::Isometry3d& X) {
        {rounded(q.x(), 1e-9), rounded(q.y(), 1e-9), rounded(q.z(), 1e-9), rounded(q.w(), 1e-9)}}};
 }
 
-Scenario loadScenarioOf(const JsonReader& doc, const fs::path& file, const ReportOptions& opt) {
-  fs::path path = opt.scenario;
-  if (path.empty()) {
-    const fs::path named = doc["scenario"]["file"].string();
-    std::error_code ec;
-    path = named;
-    if (named.is_relative() && !fs::exists(named, ec) &&
-        fs::exists(file.parent_path() / named, ec)) {
-      path = file.parent_path() / named;
-    }
-    if (!fs::exists(path, ec)) {
-      doc["scenario"]["file"].fail("scenario file '" + named.string() +
-                                   "' not found (pass --scenario FILE)");
-    }
+// The scenario a report shows and the YAML it was built from.
+struct ReportScenario {
+  Scenario scenario;
+  std::string text;
+  bool recorded = false;  ///< text is the solution's inputs.scenario.text
+  fs::path disk;          ///< the scenario file on disk now (empty: none found)
+};
+
+bool hasRecordedText(const JsonReader& doc) {
+  return doc.has("inputs") && doc["inputs"].has("scenario") &&
+         doc["inputs"]["scenario"].has("text");
+}
+
+// scenario.file as given (relative to the working folder), else relative to the solution's
+// folder, else the absolute inputs.scenario.path; empty when none exists.
+fs::path locateScenario(const JsonReader& doc, const fs::path& file) {
+  const fs::path named = doc["scenario"]["file"].string();
+  std::vector<fs::path> candidates{named};
+  if (named.is_relative()) candidates.push_back(file.parent_path() / named);
+  if (doc.has("inputs") && doc["inputs"].has("scenario")) {
+    candidates.emplace_back(doc["inputs"]["scenario"]["path"].string());
+  }
+  std::error_code ec;
+  for (const auto& c : candidates) {
+    if (fs::exists(c, ec)) return c;
+  }
+  return {};
+}
+
+ReportScenario loadScenarioOf(const JsonReader& doc, const fs::path& file,
+                              const ReportOptions& opt) {
+  ReportScenario out;
+  out.recorded = opt.scenario.empty() && hasRecordedText(doc);
+  out.disk = opt.scenario.empty() ? locateScenario(doc, file) : opt.scenario;
+  if (out.disk.empty() && !out.recorded) {
+    doc["scenario"]["file"].fail("scenario file '" + doc["scenario"]["file"].string() +
+                                 "' not found (pass --scenario FILE)");
   }
   try {
-    return loadScenario(path);
+    if (out.recorded) {
+      out.text = doc["inputs"]["scenario"]["text"].string();
+      const fs::path origin =
+          out.disk.empty() ? fs::path(doc["inputs"]["scenario"]["path"].string()) : out.disk;
+      out.scenario = loadScenarioText(out.text, origin);
+    } else {
+      out.scenario = loadScenario(out.disk);
+      out.text = tryReadFile(out.disk).value_or("");
+    }
   } catch (const ParseError& e) {
     throw ParseError(file.string(), std::string("cannot load its scenario: ") + e.what());
   }
+  return out;
+}
+
+// @p p relative to the working folder when it lies inside it.
+std::string shownPath(const fs::path& p) {
+  std::error_code ec;
+  const fs::path cwd = fs::current_path(ec);
+  if (ec || p.is_relative()) return p.string();
+  const fs::path rel = p.lexically_proximate(cwd);
+  return rel.empty() || *rel.begin() == ".." ? p.string() : rel.string();
+}
+
+// One line per recorded input file that is missing or whose content differs now.
+std::vector<std::string> inputWarnings(const JsonReader& doc, const ReportScenario& rs) {
+  std::vector<std::string> lines;
+  if (!doc.has("inputs")) return lines;
+  const JsonReader in = doc["inputs"];
+  const std::string algorithm = in["hash_algorithm"].string();
+  if (algorithm != kInputHashAlgorithm) {
+    lines.push_back("warning: cannot check the plan's input files: unknown hash algorithm '" +
+                    algorithm + "' (expected " + kInputHashAlgorithm + ")");
+    return lines;
+  }
+  const std::vector<InputFile> now = scenarioInputFiles(rs.scenario, rs.text);
+  // The file of @p role (the @p nth of it) the report reads now, else the recorded one.
+  const auto current = [&](const std::string& role, std::size_t nth, const fs::path& recorded) {
+    if (role == "scenario") return rs.disk.empty() ? recorded : rs.disk;
+    for (const auto& f : now) {
+      if (f.role == role && nth-- == 0) return f.path;
+    }
+    return recorded;
+  };
+  const auto check = [&](const JsonReader& entry, const std::string& role, std::size_t nth) {
+    const std::string recorded = entry["hash"].string();
+    const fs::path path = current(role, nth, fs::path(entry["path"].string()));
+    std::string use;
+    if (role == "scenario") {
+      use = rs.recorded ? "the report uses the plan's scenario text"
+                        : "the report uses this file, not the plan's scenario";
+    } else {
+      use = std::string(rs.recorded ? "the report uses the plan's scenario text but "
+                                    : "the report uses ") +
+            (role == "mesh" ? "the current mesh file" : "the current robot files");
+    }
+    const std::string shown = shownPath(path);
+    const auto digest = digestFile(path);
+    if (!digest) {
+      lines.push_back("warning: " + shown + " is missing (recorded hash " + recorded + "); " + use);
+    } else if (const std::string& hash = digest->hash; hash != recorded) {
+      const bool other = role == "scenario" && !rs.recorded;
+      lines.push_back("warning: " + shown +
+                      (other ? " differs from the plan's scenario" : " changed since the plan") +
+                      " (recorded hash " + recorded + ", now " + hash + "); " + use);
+    }
+  };
+  for (const char* role : {"scenario", "robot_config", "urdf", "srdf"}) {
+    if (in.has(role)) check(in[role], role, 0);
+  }
+  if (in.has("meshes")) {
+    const JsonReader meshes = in["meshes"];
+    for (std::size_t i = 0; i < meshes.size(); ++i) check(meshes.at(i), "mesh", i);
+  }
+  return lines;
+}
+
+// The task settings the plan used: its `config`, else the scenario's.
+coverage::TaskSettings planTask(const JsonReader& doc, const Scenario& sc) {
+  coverage::TaskSettings task = sc.task;
+  if (!doc.has("config") || !doc["config"].has("task")) return task;
+  const JsonReader t = doc["config"]["task"];
+  if (t.has("coverage_radius")) task.coverage_radius = t["coverage_radius"].number();
+  if (t.has("standoff")) task.standoff = t["standoff"].number();
+  return task;
 }
 
 json metricsJson(const JsonReader& m) {
@@ -117,9 +223,8 @@ json candidatesJson(const JsonReader& c) {
   return {{"count", rows.size()}, {"x", x}, {"y", y}, {"yaw", yaw}, {"reach", reach}};
 }
 
-json placementJson(const JsonReader& part, std::size_t k, const Scenario& sc,
-                   std::vector<int>& cover, double target_count) {
-  const auto& model = *sc.robot;
+json placementJson(const JsonReader& part, std::size_t k, const robot::RobotModel& model,
+                   double standoff, std::vector<int>& cover, double target_count) {
   const Eigen::Isometry3d X_WB = readPose(part["base_pose"]);
   json guards = json::array();
   const JsonReader gs = part["guards"];
@@ -151,7 +256,7 @@ json placementJson(const JsonReader& part, std::size_t k, const Scenario& sc,
   }
   const JsonReader bp = part["base_pose"], rt = part["runtime_s"];
   const double covered_total = part["covered_total"].number();
-  json out = report_detail::motionData(model, X_WB, q, sc.task.standoff);
+  json out = report_detail::motionData(model, X_WB, q, standoff);
   out.update(json{{"index", k},
                   {"pose_index", part["pose_index"].integer()},
                   {"pose",
@@ -249,7 +354,9 @@ json solutionReportData(const json& solution, const fs::path& file, const Report
   if (doc["format"].string() != "placecover-solution") {
     doc["format"].fail("expected \"placecover-solution\"");
   }
-  const Scenario sc = loadScenarioOf(doc, file, opt);
+  const ReportScenario rs = loadScenarioOf(doc, file, opt);
+  const Scenario& sc = rs.scenario;
+  const coverage::TaskSettings task = planTask(doc, sc);
   const JsonReader names = doc["joint_names"];
   std::vector<std::string> joints;
   for (std::size_t i = 0; i < names.size(); ++i) joints.push_back(names.at(i).string());
@@ -266,7 +373,7 @@ json solutionReportData(const json& solution, const fs::path& file, const Report
                       {"file", s["file"].string()},
                       {"robot", s["robot"].string()},
                       {"seed", s["seed"].number()}};
-  data["task"] = {{"coverage_radius", sc.task.coverage_radius}, {"standoff", sc.task.standoff}};
+  data["task"] = {{"coverage_radius", task.coverage_radius}, {"standoff", task.standoff}};
   data["metrics"] = metricsJson(doc["metrics"]);
   if (doc.has("bound")) {
     const JsonReader b = doc["bound"];
@@ -289,12 +396,19 @@ json solutionReportData(const json& solution, const fs::path& file, const Report
   const JsonReader parts = doc["partial_solutions"];
   const auto n_targets = static_cast<double>(cover.size());
   for (std::size_t k = 0; k < parts.size(); ++k) {
-    placements.push_back(placementJson(parts.at(k), k, sc, cover, n_targets));
+    placements.push_back(placementJson(parts.at(k), k, *sc.robot, task.standoff, cover, n_targets));
   }
   data["targets"]["cover"] = cover;
   data["placements"] = placements;
   data["charts"] = seriesFromSolution(placements);
   data["evaluation"] = nullptr;
+  for (const auto& line : inputWarnings(doc, rs)) {
+    if (opt.warn) {
+      opt.warn(line);
+    } else {
+      log::warn(line);
+    }
+  }
   return data;
 }
 

@@ -1,8 +1,18 @@
 #include "placecover/io/solution_json.hpp"
 
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
 
 #include "placecover/core/atomic_file.hpp"
+#include "placecover/core/hash.hpp"
+#include "placecover/core/log.hpp"
+#include "placecover/core/version.hpp"
+#include "placecover/io/config_json.hpp"
 
 namespace placecover::io {
 
@@ -23,143 +33,262 @@ nlohmann::json pose(const Eigen::Isometry3d& X) {
           {"yaw", yaw},
           {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}}};
 }
-}  // namespace
 
-nlohmann::json configToJson(const Scenario& s) {
-  const auto& a = s.algorithm;
-  const auto& r = s.reachability;
-  nlohmann::json task = {{"coverage_radius", s.task.coverage_radius},
-                         {"normal_tolerance", s.task.normal_tolerance},
-                         {"standoff", s.task.standoff}};
-  // Only when set: solutions without a clearance stay byte-identical to earlier versions.
-  if (s.task.clearance > 0.0) task["clearance"] = s.task.clearance;
-  return {{"seed", s.seed},
-          {"task", std::move(task)},
-          {"algorithm",
-           {{"mode", a.mode},
-            {"selector", a.selector},
-            {"relation", a.relation},
-            {"improve", a.improve},
-            {"edges", a.edges},
-            {"tour", a.tour},
-            {"shortcut_cost", a.shortcut_cost},
-            {"prune_guards", a.prune_guards},
-            {"target_points", a.target_points},
-            {"lambda", a.lambda},
-            {"orientation_aware", a.orientation_aware},
-            {"n_guards", a.n_guards},
-            {"f_max", a.f_max},
-            {"edge_time_limit", a.edge_time_limit},
-            {"simplification_steps", a.simplification_steps},
-            {"max_placements", a.max_placements},
-            {"coverage_target", a.coverage_target},
-            {"edge_max_samples", a.edge_max_samples},
-            {"edge_check_step", a.edge_check_step},
-            {"reach_dilation", a.reach_dilation},
-            {"verify_ik_attempts", a.verify_ik_attempts},
-            {"prune_redundant", a.prune_redundant},
-            {"ilp_time_limit", a.ilp_time_limit}}},
-          {"reachability",
-           {{"path", r.path.string()},
-            {"resolution", r.resolution},
-            {"samples", r.samples},
-            {"directions", r.directions},
-            {"seed", r.seed}}}};
+std::string hex16(std::uint64_t v) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
 }
 
-nlohmann::json solutionToJson(const PreparedScenario& p, const placement::Solution& sol) {
-  const auto& model = *p.scenario.robot;
+std::filesystem::path normalised(const std::filesystem::path& p) {
+  std::error_code ec;
+  const std::filesystem::path a = std::filesystem::absolute(p, ec);
+  return (ec ? p : a).lexically_normal();
+}
+
+// The `mesh` names of the environment and target items of a scenario's YAML, in file order.
+std::vector<std::string> meshNames(std::string_view scenario_text) {
+  std::vector<std::string> names;
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(scenario_text));
+  } catch (const YAML::Exception&) {
+    return names;
+  }
+  if (!root.IsMap()) return names;
+  for (const char* list : {"environment", "targets"}) {
+    const YAML::Node items = root[list];
+    if (!items.IsSequence()) continue;
+    for (const auto& item : items) {
+      if (item.IsMap() && item["mesh"] && item["mesh"].IsScalar()) {
+        names.push_back(item["mesh"].as<std::string>());
+      }
+    }
+  }
+  return names;
+}
+
+}  // namespace
+
+std::string contentHash(std::string_view bytes) {
+  Hasher h;
+  h.bytes(bytes.data(), bytes.size());
+  return hex16(h.digest());
+}
+
+std::optional<std::string> tryReadFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return std::move(s).str();
+}
+
+std::optional<FileDigest> digestFile(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  Hasher h;
+  FileDigest d;
+  std::vector<char> buf(1 << 16);
+  while (in) {
+    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    const auto n = static_cast<std::size_t>(in.gcount());
+    h.bytes(buf.data(), n);
+    d.bytes += n;
+  }
+  if (in.bad()) return std::nullopt;
+  d.hash = hex16(h.digest());
+  return d;
+}
+
+std::vector<InputFile> scenarioInputFiles(const Scenario& s, std::string_view scenario_text) {
+  std::vector<InputFile> files{{"scenario", normalised(s.file)},
+                               {"robot_config", normalised(s.robot_file)}};
+  try {
+    const YAML::Node config = YAML::LoadFile(s.robot_file.string());
+    const auto dir = normalised(s.robot_file).parent_path();
+    for (const char* role : {"urdf", "srdf"}) {
+      if (config.IsMap() && config[role] && config[role].IsScalar()) {
+        files.push_back({role, (dir / config[role].as<std::string>()).lexically_normal()});
+      }
+    }
+  } catch (const YAML::Exception&) {
+    // Unreadable now: the URDF and SRDF are left out.
+  }
+  const auto dir = normalised(s.file).parent_path();
+  std::vector<std::filesystem::path> meshes;
+  for (const auto& name : meshNames(scenario_text)) {
+    const auto p = (dir / name).lexically_normal();
+    if (std::find(meshes.begin(), meshes.end(), p) == meshes.end()) meshes.push_back(p);
+  }
+  for (auto& p : meshes) files.push_back({"mesh", std::move(p)});
+  return files;
+}
+
+nlohmann::json inputsToJson(const Scenario& s, const std::string& scenario_text,
+                            bool with_scenario_text) {
+  nlohmann::json inputs = {{"hash_algorithm", kInputHashAlgorithm}};
+  nlohmann::json meshes = nlohmann::json::array();
+  for (const auto& f : scenarioInputFiles(s, scenario_text)) {
+    if (f.role == "scenario") {
+      inputs["scenario"] = {{"path", f.path.string()},
+                            {"bytes", scenario_text.size()},
+                            {"hash", contentHash(scenario_text)}};
+      if (with_scenario_text) inputs["scenario"]["text"] = scenario_text;
+      continue;
+    }
+    const auto digest = digestFile(f.path);
+    if (!digest) {
+      log::warn("solution inputs: cannot read " + f.role + " '" + f.path.string() + "'");
+      continue;
+    }
+    nlohmann::json entry = {
+        {"path", f.path.string()}, {"bytes", digest->bytes}, {"hash", digest->hash}};
+    if (f.role == "mesh") {
+      meshes.push_back(std::move(entry));
+    } else {
+      inputs[f.role] = std::move(entry);
+    }
+  }
+  inputs["meshes"] = std::move(meshes);
+  return inputs;
+}
+
+nlohmann::json inputsToJson(const Scenario& s, bool with_scenario_text) {
+  // The text the scenario was loaded from (a later edit of the file does not leak in).
+  const auto text = s.text.empty() ? tryReadFile(s.file) : std::optional<std::string>(s.text);
+  nlohmann::json inputs = inputsToJson(s, text.value_or(""), with_scenario_text);
+  if (!text) {
+    log::warn("solution inputs: cannot read scenario '" + s.file.string() + "'");
+    inputs.erase("scenario");
+  }
+  return inputs;
+}
+
+nlohmann::json configToJson(const Scenario& s) {
+  nlohmann::json doc = plannerConfigToJson(plannerConfig(s));
+  doc["reachability"]["path"] = s.reachability.path.string();
+  return doc;
+}
+
+nlohmann::json metricsToJson(const pipeline::PreparedProblem& p, const placement::Solution& sol,
+                             double map_seconds, double setup_seconds) {
+  const auto& sel = sol.selection;
+  nlohmann::json m = {{"partial_solutions", sol.partials.size()},
+                      {"guards", sol.guardCount()},
+                      {"path_length_m", sol.pathLength()},
+                      {"coverage", sol.coverage()},
+                      {"target_points", sol.target_count},
+                      {"covered_points", sol.covered.size()},
+                      {"candidate_poses", p.G.size()},
+                      {"candidate_poses_total", p.candidates_total},
+                      {"poses_considered", sol.poses_considered},
+                      {"runtime_s",
+                       {{"total", sol.total_s},
+                        {"reachability", sol.reachability_s},
+                        {"guard_sampling", sol.guard_sampling_s},
+                        {"trajectory_planning", sol.trajectory_planning_s},
+                        {"tsp", sol.tsp_s},
+                        {"map_load_or_build", map_seconds},
+                        {"setup", setup_seconds},
+                        {"verification", sel.verification_s},
+                        {"selection", sel.selection_s}}}};
+  m["selection"] = {{"relation", sel.relation},
+                    {"selector", sel.selector},
+                    {"bound_pairs", sel.bound_pairs},
+                    {"pairs_checked", sel.pairs_checked},
+                    {"pairs_coverable", sel.pairs_coverable},
+                    {"poses_touched", sel.poses_touched},
+                    {"improve", sel.improve},
+                    {"greedy_placements", sel.greedy_placements},
+                    {"pruned_placements", sel.pruned_placements}};
+  if (sel.ilp_placements >= 0) {
+    m["selection"]["ilp"] = {{"placements", sel.ilp_placements},
+                             {"lower_bound", sel.ilp_lower_bound},
+                             {"status", sel.ilp_status}};
+  }
+  return m;
+}
+
+namespace {
+nlohmann::json partialToJson(const robot::RobotModel& model, const placement::PartialSolution& part,
+                             std::size_t k) {
+  nlohmann::json gs = nlohmann::json::array();
+  for (const auto& g : part.plan.guards) {
+    gs.push_back({{"joints", vec(g.q)}, {"end_effector", vec3(g.p_W)}, {"covered", g.covered}});
+  }
+  nlohmann::json wps = nlohmann::json::array();
+  for (const auto& q : part.plan.trajectory) wps.push_back(vec(q));
+  return {{"index", k},
+          {"pose_index", part.pose_index},
+          {"base_pose", pose(part.X_WB)},
+          {"reachable_points", part.reachable_points},
+          {"selected_guards", part.plan.selected_guards},
+          {"guards", gs},
+          {"trajectory",
+           {{"joint_names", model.planningJointNames()},
+            {"waypoints", wps},
+            {"waypoint_guard", part.plan.waypoint_guard}}},
+          {"path_length_m", part.plan.path_length_m},
+          {"covered_points", part.plan.covered},
+          {"covered_total", part.covered_total},
+          {"elapsed_s", part.elapsed_s},
+          {"edges_planned", part.plan.edges_planned},
+          {"edges_solved", part.plan.edges_solved},
+          {"edges_all_pairs", part.plan.edges_all_pairs},
+          {"guards_pruned", part.plan.guards_pruned},
+          {"runtime_s",
+           {{"guard_sampling", part.plan.guard_seconds},
+            {"trajectory_planning", part.plan.trajectory_seconds},
+            {"tsp", part.plan.tsp_seconds}}}};
+}
+}  // namespace
+
+nlohmann::json planToJson(const pipeline::PreparedProblem& p, const placement::Solution& sol,
+                          double map_seconds, double setup_seconds) {
+  const auto& model = *p.robot;
   nlohmann::json doc;
   doc["format"] = "placecover-solution";
   doc["version"] = 1;
-  doc["scenario"] = {{"name", p.scenario.name},
-                     {"file", p.scenario.file.string()},
-                     {"robot", model.name()},
-                     {"robot_file", p.scenario.robot_file.string()},
-                     {"seed", p.seed}};
-  doc["metrics"] = {{"partial_solutions", sol.partials.size()},
-                    {"guards", sol.guardCount()},
-                    {"path_length_m", sol.pathLength()},
-                    {"coverage", sol.coverage()},
-                    {"target_points", sol.target_count},
-                    {"covered_points", sol.covered.size()},
-                    {"candidate_poses", p.G.size()},
-                    {"candidate_poses_total", p.candidates_total},
-                    {"poses_considered", sol.poses_considered},
-                    {"runtime_s",
-                     {{"total", sol.total_s},
-                      {"reachability", sol.reachability_s},
-                      {"guard_sampling", sol.guard_sampling_s},
-                      {"trajectory_planning", sol.trajectory_planning_s},
-                      {"tsp", sol.tsp_s},
-                      {"map_load_or_build", p.map_seconds},
-                      {"setup", p.prepare_seconds}}}};
-  doc["config"] = configToJson(p.scenario);
-  const auto& sel = sol.selection;
-  doc["metrics"]["selection"] = {{"relation", sel.relation},
-                                 {"selector", sel.selector},
-                                 {"bound_pairs", sel.bound_pairs},
-                                 {"pairs_checked", sel.pairs_checked},
-                                 {"pairs_coverable", sel.pairs_coverable},
-                                 {"poses_touched", sel.poses_touched},
-                                 {"improve", sel.improve},
-                                 {"greedy_placements", sel.greedy_placements},
-                                 {"pruned_placements", sel.pruned_placements}};
-  if (sel.ilp_placements >= 0) {
-    doc["metrics"]["selection"]["ilp"] = {{"placements", sel.ilp_placements},
-                                          {"lower_bound", sel.ilp_lower_bound},
-                                          {"status", sel.ilp_status}};
-  }
-  doc["metrics"]["runtime_s"]["verification"] = sel.verification_s;
-  doc["metrics"]["runtime_s"]["selection"] = sel.selection_s;
+  doc["placecover_version"] = kVersion;
+  doc["interrupted"] = sol.interrupted;  // stopped by a signal: the partial solutions done
+  doc["metrics"] = metricsToJson(p, sol, map_seconds, setup_seconds);
   doc["joint_names"] = model.planningJointNames();
   doc["transport"] = vec(model.transport());
   nlohmann::json parts = nlohmann::json::array();
   for (std::size_t k = 0; k < sol.partials.size(); ++k) {
-    const auto& part = sol.partials[k];
-    nlohmann::json gs = nlohmann::json::array();
-    for (const auto& g : part.plan.guards) {
-      gs.push_back({{"joints", vec(g.q)}, {"end_effector", vec3(g.p_W)}, {"covered", g.covered}});
-    }
-    nlohmann::json wps = nlohmann::json::array();
-    for (const auto& q : part.plan.trajectory) wps.push_back(vec(q));
-    parts.push_back({{"index", k},
-                     {"pose_index", part.pose_index},
-                     {"base_pose", pose(part.X_WB)},
-                     {"reachable_points", part.reachable_points},
-                     {"selected_guards", part.plan.selected_guards},
-                     {"guards", gs},
-                     {"trajectory",
-                      {{"joint_names", model.planningJointNames()},
-                       {"waypoints", wps},
-                       {"waypoint_guard", part.plan.waypoint_guard}}},
-                     {"path_length_m", part.plan.path_length_m},
-                     {"covered_points", part.plan.covered},
-                     {"covered_total", part.covered_total},
-                     {"elapsed_s", part.elapsed_s},
-                     {"edges_planned", part.plan.edges_planned},
-                     {"edges_solved", part.plan.edges_solved},
-                     {"edges_all_pairs", part.plan.edges_all_pairs},
-                     {"guards_pruned", part.plan.guards_pruned},
-                     {"runtime_s",
-                      {{"guard_sampling", part.plan.guard_seconds},
-                       {"trajectory_planning", part.plan.trajectory_seconds},
-                       {"tsp", part.plan.tsp_seconds}}}});
+    parts.push_back(partialToJson(model, sol.partials[k], k));
   }
-  doc["partial_solutions"] = parts;
+  doc["partial_solutions"] = std::move(parts);
   nlohmann::json targets = nlohmann::json::array();
   for (std::size_t i = 0; i < p.targets->size(); ++i) {
     targets.push_back({{"p", vec3(p.targets->p_W[i])}, {"n", vec3(p.targets->n_W[i])}});
   }
-  doc["target_points"] = targets;
+  doc["target_points"] = std::move(targets);
   nlohmann::json cands = nlohmann::json::array();
   for (std::size_t i = 0; i < p.G.size(); ++i) {
     const auto& X = p.G[i];
     cands.push_back({X.translation().x(), X.translation().y(),
                      std::atan2(X.linear()(1, 0), X.linear()(0, 0)),
-                     sol.initial_counts.empty() ? 0 : sol.initial_counts[i]});
+                     i < sol.initial_counts.size() ? sol.initial_counts[i] : 0});
   }
   doc["candidate_poses"] = {{"columns", {"x", "y", "yaw", "initial_reachable"}}, {"rows", cands}};
+  return doc;
+}
+
+nlohmann::json solutionToJson(const PreparedScenario& p, const placement::Solution& sol) {
+  nlohmann::json doc = planToJson(p, sol, p.map_seconds, p.prepare_seconds);
+  doc["scenario"] = {{"name", p.scenario.name},
+                     {"file", p.scenario.file.string()},
+                     {"robot", p.scenario.robot->name()},
+                     {"robot_file", p.scenario.robot_file.string()},
+                     {"seed", p.seed}};
+  doc["config"] = configToJson(p.scenario);
+  doc["inputs"] = inputsToJson(p.scenario, true);
   return doc;
 }
 

@@ -44,6 +44,7 @@ TEST(ReportInput, BadSolutionDocumentsNameFileAndKey) {
   EXPECT_NE(errorOf(e).find("waypoints[1]': expected"), std::string::npos);
   json f = testing::smallSolution();
   f["scenario"]["file"] = "/nonexistent/scenario.yaml";
+  f.erase("inputs");  // a solution from before `inputs` (with it, the recorded path is tried)
   EXPECT_NE(errorOf(f).find("scenario file '/nonexistent/scenario.yaml' not found"),
             std::string::npos);
   json g = testing::smallSolution();
@@ -156,6 +157,7 @@ targets: [{name: t, rectangle: {size: [0.2, 0.2]}, xyz: [0.5, 0, 0.3]}]
 placements: {poses: [[0, 0, 0]]}
 )");
   json doc = testing::smallSolution();
+  doc.erase("inputs");  // hand-made: the arm scenario is read from its file
   doc["scenario"]["file"] = scenario.string();
   doc["joint_names"] = {"j1"};
   doc["partial_solutions"] = json::array();

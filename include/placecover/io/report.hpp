@@ -5,6 +5,7 @@
 /// inlines that document and the viewer bundle.
 
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -17,15 +18,26 @@ inline constexpr int kReportVersion = 1;
 
 /// Where the report's inputs come from.
 struct ReportOptions {
-  /// Scenario file to use instead of the one the solution names (empty: the solution's
-  /// scenario.file, relative to the working folder, else to the solution's folder).
+  /// Scenario file to use instead of the one the solution records (its file is then read from
+  /// disk as it is now). Empty: the scenario text recorded in solution.json
+  /// (`inputs.scenario.text`), its relative files resolved against the folder of the solution's
+  /// scenario.file (relative to the working folder, else to the solution's folder, else the
+  /// absolute `inputs.scenario.path`); solutions without recorded text: that file from disk.
   std::filesystem::path scenario;
+  /// Receives one line per input file recorded in the solution's `inputs` whose content on disk
+  /// now differs from the recorded hash, or that is missing, e.g. "warning: robots/x/robot.yaml
+  /// changed since the plan (recorded hash H, now N); the report uses the plan's scenario text
+  /// but the current robot files". Empty: each line goes to log::warn.
+  std::function<void(const std::string&)> warn;
 };
 
 /// Builds the data document of a solution: scenario meta data, metrics, the robot (URDF text
 /// with meshes inlined as base64), environment and target meshes, target points with the
 /// partial solution that covers each, candidate poses, per placement the root pose, full joint
 /// waypoints with times, the dense tool-focus path and guard points, and the chart series.
+/// Settings come from the solution's `config` (task.coverage_radius, task.standoff) when present,
+/// else from the scenario; input files that changed since the plan are reported through
+/// ReportOptions::warn.
 /// @param solution a parsed placecover-solution document
 /// @param solution_file its path (named in errors; resolves a relative scenario.file)
 /// @throws ParseError "solution_file: problem" for a missing or mistyped key, out-of-range ids,
