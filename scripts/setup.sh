@@ -10,6 +10,7 @@ PACKAGES=(
   libnanoflann-dev libzstd-dev libtinyxml2-dev libpng-dev coinor-libcbc-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-tools
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   chromium
 )
 missing=()

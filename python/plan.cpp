@@ -1,0 +1,695 @@
+// The Python module `placecover`: settings dicts, Problem, Solution, PartialSolution and plan()
+// (module.cpp: errors, Robot, Map, Scenario). Reference: docs/python.md.
+
+#include <pybind11/stl/filesystem.h>
+
+#include <algorithm>
+#include <atomic>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <utility>
+
+#include "bindings.hpp"
+#include "placecover/core/error.hpp"
+#include "placecover/core/timer.hpp"
+#include "placecover/core/version.hpp"
+#include "placecover/io/config_json.hpp"
+#include "placecover/io/solution_json.hpp"
+#include "placecover/pipeline/settings.hpp"
+#include "placecover/placement/candidates.hpp"
+#include "placecover/reachability/map_cache.hpp"
+#include "thread_limit.hpp"
+
+namespace placecover::python {
+
+using namespace pybind11::literals;
+
+// ---------------------------------------------------------------- config <-> dict
+
+namespace {
+
+std::string typeName(const py::handle& v) {
+  return py::str(py::type::handle_of(v).attr("__name__")).cast<std::string>();
+}
+
+bool isBool(const py::handle& v) {
+  return PyBool_Check(v.ptr()) || typeName(v) == "bool_";  // numpy.bool_ too
+}
+
+// The (dotted key, value) pairs of a nested or flat dict.
+void flatten(const py::handle& obj, const std::string& prefix,
+             std::vector<std::pair<std::string, py::handle>>& out) {
+  if (!py::isinstance<py::dict>(obj)) {
+    throw InvalidArgument("config: expected a dict" +
+                          (prefix.empty() ? std::string() : " at '" + prefix + "'") + ", got " +
+                          typeName(obj));
+  }
+  for (const auto& [k, v] : py::reinterpret_borrow<py::dict>(obj)) {
+    if (!py::isinstance<py::str>(k)) {
+      throw InvalidArgument("config: keys must be strings, got " + typeName(k));
+    }
+    const std::string key = prefix + k.cast<std::string>();
+    if (py::isinstance<py::dict>(v)) {
+      flatten(v, key + ".", out);
+    } else {
+      out.emplace_back(key, v);
+    }
+  }
+}
+
+long long toInteger(const pipeline::Setting& s, const py::handle& v) {
+  if (isBool(v) || !PyIndex_Check(v.ptr())) {
+    throw InvalidArgument("config: " + s.path() + ": expected an integer, got " + typeName(v));
+  }
+  const py::int_ i(py::reinterpret_borrow<py::object>(v));
+  int overflow = 0;
+  const long long n = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+  if (overflow != 0) throw InvalidArgument("config: " + s.path() + ": integer out of range");
+  return n;
+}
+
+void assign(const pipeline::Setting& s, const py::handle& v) {
+  const std::string path = s.path();
+  const auto fail = [&](const char* expected) {
+    throw InvalidArgument("config: " + path + ": expected " + expected + ", got " + typeName(v));
+  };
+  if (auto* const* i = std::get_if<int*>(&s.ref)) {
+    const long long n = toInteger(s, v);
+    if (n < INT_MIN || n > INT_MAX) throw InvalidArgument("config: " + path + ": out of range");
+    **i = static_cast<int>(n);
+  } else if (auto* const* u = std::get_if<std::uint64_t*>(&s.ref)) {
+    if (isBool(v) || !PyIndex_Check(v.ptr())) fail("a non-negative integer");
+    const py::int_ number(py::reinterpret_borrow<py::object>(v));
+    const unsigned long long n = PyLong_AsUnsignedLongLong(number.ptr());
+    if (PyErr_Occurred() != nullptr) {
+      PyErr_Clear();
+      throw InvalidArgument("config: " + path + ": expected a non-negative integer, got " +
+                            py::repr(v).cast<std::string>());
+    }
+    **u = n;
+  } else if (auto* const* d = std::get_if<double*>(&s.ref)) {
+    if (isBool(v) || py::isinstance<py::str>(v) ||
+        !(PyFloat_Check(v.ptr()) || PyIndex_Check(v.ptr()) || py::hasattr(v, "__float__"))) {
+      fail("a number");
+    }
+    **d = py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>();
+  } else if (auto* const* b = std::get_if<bool*>(&s.ref)) {
+    if (!isBool(v)) fail("True or False");
+    **b = PyObject_IsTrue(v.ptr()) == 1;
+  } else if (auto* const* str = std::get_if<std::string*>(&s.ref)) {
+    if (!py::isinstance<py::str>(v)) fail("a string");
+    **str = v.cast<std::string>();
+  }
+}
+
+std::string unknownKey(const std::string& path, std::vector<pipeline::Setting>& settings) {
+  std::string msg = "config: unknown setting '" + path + "'";
+  const std::string last = path.substr(path.rfind('.') + 1);
+  for (const auto& s : settings) {
+    if (s.info->key == last) return msg + " (did you mean '" + s.path() + "'?)";
+  }
+  return msg + " (pc.settings() lists every setting)";
+}
+
+}  // namespace
+
+py::dict configToDict(pipeline::PlannerConfig config) {
+  py::dict out;
+  for (const pipeline::Setting& s : pipeline::settingsOf(config)) {
+    py::object value;
+    std::visit([&](auto* p) { value = py::cast(*p); }, s.ref);
+    if (s.info->section.empty()) {
+      out[py::str(std::string(s.info->key))] = value;
+      continue;
+    }
+    const py::str section(std::string(s.info->section));
+    if (!out.contains(section)) out[section] = py::dict();
+    out[section][py::str(std::string(s.info->key))] = value;
+  }
+  return out;
+}
+
+nlohmann::json configToJson(pipeline::PlannerConfig config) {
+  return io::plannerConfigToJson(config);
+}
+
+pipeline::PlannerConfig configFromDict(pipeline::PlannerConfig c, const py::handle& dict,
+                                       bool keep_clearance, std::set<std::string>* given) {
+  if (!dict.is_none()) {
+    std::vector<std::pair<std::string, py::handle>> pairs;
+    flatten(dict, "", pairs);
+    std::vector<pipeline::Setting> settings = pipeline::settingsOf(c);
+    std::vector<std::pair<const pipeline::Setting*, py::handle>> resolved;
+    bool mode_given = false;
+    bool clearance_given = false;
+    for (const auto& [path, value] : pairs) {
+      const auto it = std::find_if(settings.begin(), settings.end(),
+                                   [&](const pipeline::Setting& s) { return s.path() == path; });
+      if (it == settings.end()) throw InvalidArgument(unknownKey(path, settings));
+      resolved.emplace_back(&*it, value);
+      mode_given = mode_given || path == "algorithm.mode";
+      clearance_given = clearance_given || path == "task.clearance";
+      if (given) given->insert(path);
+    }
+    for (const auto& [s, value] : resolved) assign(*s, value);
+    if (mode_given) {
+      // As --mode: the mode's strategy defaults first, then the keys given (again).
+      pipeline::applyMode(c, c.algorithm.mode, keep_clearance || clearance_given);
+      for (const auto& [s, value] : resolved) assign(*s, value);
+    }
+  }
+  pipeline::validateConfig(c);
+  return c;
+}
+
+// ---------------------------------------------------------------- Problem, Solution
+
+namespace {
+
+/// pc.Problem: a problem from Python objects. Without a map, plan() loads or builds the map of
+/// the config's `reachability` settings through the CLI's map cache.
+struct Problem {
+  std::shared_ptr<Robot> robot;
+  std::vector<collision::EnvironmentMesh> environment;
+  std::shared_ptr<const coverage::TargetPoints> targets;
+  std::vector<Eigen::Isometry3d> poses;
+  std::shared_ptr<Map> map;
+
+  std::mutex mutex;  // guards the prepared problem below (reused while clearance and map match)
+  std::shared_ptr<const pipeline::PreparedProblem> prepared;
+  double prepared_clearance = 0.0;
+  pipeline::MapConfig prepared_map;
+};
+
+/// A plan's result with what it was planned on (for to_json()).
+struct SolutionData {
+  placement::Solution sol;
+  pipeline::PlannerConfig config;
+  std::shared_ptr<const io::PreparedScenario> scenario;      ///< pc.plan(Scenario)
+  std::shared_ptr<const pipeline::PreparedProblem> problem;  ///< pc.plan(Problem)
+  double map_seconds = 0.0;
+  double setup_seconds = 0.0;
+
+  const pipeline::PreparedProblem& prepared() const {
+    return scenario ? static_cast<const pipeline::PreparedProblem&>(*scenario) : *problem;
+  }
+};
+
+/// One partial solution of a SolutionData.
+struct PartialRef {
+  std::shared_ptr<const SolutionData> data;
+  std::size_t index = 0;
+  const placement::PartialSolution& get() const { return data->sol.partials[index]; }
+};
+
+bool sameMap(const pipeline::MapConfig& a, const pipeline::MapConfig& b) {
+  return a.resolution == b.resolution && a.samples == b.samples && a.directions == b.directions &&
+         a.seed == b.seed;
+}
+
+geometry::TriangleMesh toMesh(const Points& vertices, const py::handle& triangles,
+                              const std::string& what) {
+  geometry::TriangleMesh mesh;
+  mesh.vertices = toPoints(vertices, what + " vertices");
+  const auto t =
+      py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(triangles);
+  if (!t || t.ndim() != 2 || t.shape(1) != 3) {
+    throw InvalidArgument(what + " triangles: expected an (m, 3) integer array");
+  }
+  const auto r = t.unchecked<2>();
+  const auto n = static_cast<long long>(mesh.vertices.size());
+  for (py::ssize_t i = 0; i < r.shape(0); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      if (r(i, k) < 0 || r(i, k) >= n) {
+        throw InvalidArgument(what + " triangles: row " + std::to_string(i) + " names vertex " +
+                              std::to_string(r(i, k)) + ", expected 0 .. " + std::to_string(n - 1));
+      }
+    }
+    mesh.triangles.emplace_back(static_cast<int>(r(i, 0)), static_cast<int>(r(i, 1)),
+                                static_cast<int>(r(i, 2)));
+  }
+  if (mesh.empty()) throw InvalidArgument(what + ": expected at least one triangle");
+  return mesh;
+}
+
+// An environment item: {"name", "vertices", "triangles"} or (vertices, triangles) or
+// (name, vertices, triangles).
+collision::EnvironmentMesh toEnvironmentMesh(const py::handle& item, std::size_t i) {
+  const std::string what = "Problem environment[" + std::to_string(i) + "]";
+  collision::EnvironmentMesh out;
+  out.name = "mesh" + std::to_string(i);
+  if (py::isinstance<py::dict>(item)) {
+    const auto d = py::reinterpret_borrow<py::dict>(item);
+    if (!d.contains("vertices") || !d.contains("triangles")) {
+      throw InvalidArgument(what + ": expected keys 'vertices' and 'triangles'");
+    }
+    if (d.contains("name")) out.name = d["name"].cast<std::string>();
+    out.mesh = toMesh(d["vertices"].cast<Points>(), d["triangles"], what);
+    return out;
+  }
+  const auto t = item.cast<py::tuple>();
+  if (t.size() == 3) {
+    out.name = t[0].cast<std::string>();
+    out.mesh = toMesh(t[1].cast<Points>(), t[2], what);
+  } else if (t.size() == 2) {
+    out.mesh = toMesh(t[0].cast<Points>(), t[1], what);
+  } else {
+    throw InvalidArgument(what + ": expected (vertices, triangles) or a dict");
+  }
+  return out;
+}
+
+std::shared_ptr<const coverage::TargetPoints> toTargets(const Points& points,
+                                                        const Points& normals) {
+  auto p = toPoints(points, "Problem targets");
+  auto n = toPoints(normals, "Problem normals");
+  if (p.empty()) throw InvalidArgument("Problem targets: expected at least one point");
+  if (n.size() != p.size()) {
+    throw InvalidArgument("Problem normals: expected " + std::to_string(p.size()) +
+                          " normals (one per target), got " + std::to_string(n.size()));
+  }
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (n[i].norm() < 1e-12) {
+      throw InvalidArgument("Problem normals: row " + std::to_string(i) + " is zero");
+    }
+    n[i].normalize();
+  }
+  return std::make_shared<const coverage::TargetPoints>(std::move(p), std::move(n));
+}
+
+std::shared_ptr<Problem> makeProblem(std::shared_ptr<Robot> robot, const Points& targets,
+                                     const Points& normals, const PoseArray& poses,
+                                     const py::object& environment, std::shared_ptr<Map> map) {
+  if (!robot) throw InvalidArgument("Problem: expected a robot, got None");
+  auto pr = std::make_shared<Problem>();
+  pr->robot = std::move(robot);
+  pr->targets = toTargets(targets, normals);
+  pr->poses = toPoses(poses, "Problem poses");
+  if (pr->poses.empty()) throw InvalidArgument("Problem poses: expected at least one pose");
+  if (!environment.is_none()) {
+    std::size_t i = 0;
+    for (const auto& item : environment) pr->environment.push_back(toEnvironmentMesh(item, i++));
+  }
+  if (map) {
+    const auto& meta = map->map->metadata();
+    if (meta.robot_hash != pr->robot->model().hash()) {
+      throw InvalidArgument("Problem: the map was built for robot '" + meta.robot_name +
+                            "' with other kinematics or geometry than '" +
+                            pr->robot->model().name() + "'");
+    }
+  }
+  pr->map = std::move(map);
+  return pr;
+}
+
+// Without the GIL. The problem's prepared form for @p c (reused when clearance and map match).
+std::shared_ptr<const pipeline::PreparedProblem> prepareProblem(Problem& pr,
+                                                                const pipeline::PlannerConfig& c,
+                                                                double& map_seconds) {
+  const std::lock_guard lock(pr.mutex);
+  map_seconds = 0.0;
+  if (pr.prepared && pr.prepared_clearance == c.task.clearance &&
+      (pr.map || sameMap(pr.prepared_map, c.map))) {
+    return pr.prepared;
+  }
+  auto p = std::make_shared<pipeline::PreparedProblem>(
+      pipeline::prepareWorld(pr.robot->modelPtr(), pr.environment, pr.poses, c.task));
+  p->targets = pr.targets;
+  Stopwatch map_time;
+  if (pr.map) {
+    p->map = pr.map->map;
+  } else {
+    reachability::BuildSettings bs;
+    bs.resolution = c.map.resolution;
+    bs.samples = c.map.samples;
+    bs.num_directions = c.map.directions;
+    bs.seed = c.map.seed;
+    p->map = reachability::loadOrBuildMap(*p->collision, bs).map;
+  }
+  map_seconds = map_time.seconds();
+  pr.prepared = p;
+  pr.prepared_clearance = c.task.clearance;
+  pr.prepared_map = c.map;
+  return p;
+}
+
+// ---------------------------------------------------------------- JSON of a Problem's plan
+
+double yawOf(const Eigen::Isometry3d& X) { return std::atan2(X.linear()(1, 0), X.linear()(0, 0)); }
+
+nlohmann::json metricsJson(const SolutionData& d) {
+  return io::metricsToJson(d.prepared(), d.sol, d.map_seconds, d.setup_seconds);
+}
+
+// The solution.json layout for a problem without scenario: no `scenario` and `inputs` (there
+// are no files), `problem` instead, and `config` with every setting of the settings table.
+nlohmann::json problemJson(const SolutionData& d) {
+  const auto& p = *d.problem;
+  const auto& model = *p.robot;
+  nlohmann::json doc = io::planToJson(p, d.sol, d.map_seconds, d.setup_seconds);
+  doc["problem"] = {{"source", "python"},
+                    {"robot", model.name()},
+                    {"robot_file", model.source()},
+                    {"seed", d.config.seed},
+                    {"environment_meshes", p.collision ? p.collision->numEnvironmentMeshes() : 0}};
+  doc["config"] = configToJson(d.config);
+  return doc;
+}
+
+nlohmann::json solutionJson(const SolutionData& d) {
+  return d.scenario ? io::solutionToJson(*d.scenario, d.sol) : problemJson(d);
+}
+
+// ---------------------------------------------------------------- plan()
+
+/// The Python progress callback of a plan, called with the GIL re-acquired after each partial
+/// solution. An exception it raises (or a pending KeyboardInterrupt) is kept, later calls are
+/// skipped and the planner is asked to stop; rethrow() raises it once the plan has returned.
+class PlanCallback {
+ public:
+  PlanCallback(py::object f, std::shared_ptr<SolutionData> context)
+      : f_(std::move(f)), context_(std::move(context)) {}
+
+  placement::CombinedProgress progress() {
+    placement::CombinedProgress p;
+    p.on_partial = [this](const placement::Solution& s) { onPartial(s); };
+    p.should_stop = [this] { return stop_.load(std::memory_order_relaxed); };
+    return p;
+  }
+
+  void rethrow() {
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  void onPartial(const placement::Solution& s) {
+    py::gil_scoped_acquire gil;
+    if (error_) return;
+    try {
+      if (!f_.is_none()) {
+        auto snapshot = std::make_shared<SolutionData>(*context_);
+        snapshot->sol = s;
+        f_(std::move(snapshot));
+      }
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    } catch (...) {
+      error_ = std::current_exception();
+      stop_ = true;
+    }
+  }
+
+  py::object f_;
+  std::shared_ptr<SolutionData> context_;  // prepared problem + config, for the snapshots
+  std::atomic<bool> stop_{false};
+  std::exception_ptr error_;
+};
+
+bool sameWorld(const io::Scenario& a, const io::Scenario& b) {
+  const auto& r = a.reachability;
+  const auto& s = b.reachability;
+  return a.task.clearance == b.task.clearance && r.path == s.path && r.resolution == s.resolution &&
+         r.samples == s.samples && r.directions == s.directions && r.seed == s.seed;
+}
+
+void applyToScenario(io::Scenario& s, const pipeline::PlannerConfig& c) {
+  s.seed = c.seed;
+  s.task = c.task;
+  s.algorithm = c.algorithm;
+  s.reachability.resolution = c.map.resolution;
+  s.reachability.samples = c.map.samples;
+  s.reachability.directions = c.map.directions;
+  s.reachability.seed = c.map.seed;
+}
+
+std::shared_ptr<SolutionData> planScenario(Scenario& scen, std::optional<std::uint64_t> seed,
+                                           int threads, const py::object& progress,
+                                           const py::object& config) {
+  io::Scenario s = scen.scenario;
+  if (!config.is_none()) {
+    std::set<std::string> given;
+    const auto c = configFromDict(io::plannerConfig(s), config, s.clearance_given, &given);
+    applyToScenario(s, c);
+    s.clearance_given = s.clearance_given || given.count("task.clearance") > 0;
+  }
+  const std::uint64_t run_seed = seed.value_or(s.seed);
+  std::shared_ptr<const io::PreparedScenario> cached;
+  {
+    const std::lock_guard lock(scen.mutex);
+    cached = scen.prepared;
+  }
+  auto data = std::make_shared<SolutionData>();
+  PlanCallback callback(progress, data);
+  std::shared_ptr<const io::PreparedScenario> prepared;
+  {
+    py::gil_scoped_release release;
+    const auto limit = app::limitThreads(threads);
+    if (cached && sameWorld(cached->scenario, s)) {
+      Stopwatch t;
+      io::PreparedScenario p = *cached;
+      p.scenario = std::move(s);
+      p = io::reseedScenario(p, run_seed);
+      p.map_seconds = 0.0;
+      p.prepare_seconds = t.seconds();
+      prepared = std::make_shared<const io::PreparedScenario>(std::move(p));
+    } else {
+      prepared =
+          std::make_shared<const io::PreparedScenario>(io::prepareScenario(std::move(s), run_seed));
+    }
+    data->scenario = prepared;
+    data->config = io::plannerConfig(prepared->scenario);
+    data->config.seed = run_seed;
+    data->map_seconds = prepared->map_seconds;
+    data->setup_seconds = prepared->prepare_seconds;
+    data->sol =
+        io::runPlanner(*prepared, io::paperPlanners(prepared->scenario), callback.progress());
+  }
+  callback.rethrow();
+  {
+    const std::lock_guard lock(scen.mutex);
+    scen.prepared = prepared;
+  }
+  return data;
+}
+
+std::shared_ptr<SolutionData> planProblem(Problem& pr, const py::object& config,
+                                          std::optional<std::uint64_t> seed, int threads,
+                                          const py::object& progress) {
+  pipeline::PlannerConfig c = configFromDict(pipeline::PlannerConfig{}, config, false);
+  if (seed) c.seed = *seed;
+  auto data = std::make_shared<SolutionData>();
+  data->config = c;
+  PlanCallback callback(progress, data);
+  {
+    py::gil_scoped_release release;
+    const auto limit = app::limitThreads(threads);
+    Stopwatch setup;
+    data->problem = prepareProblem(pr, c, data->map_seconds);
+    data->setup_seconds = setup.seconds();
+    data->sol = pipeline::plan(*data->problem, c, callback.progress());
+  }
+  callback.rethrow();
+  return data;
+}
+
+std::shared_ptr<Problem> problemFromScenario(const Scenario& scen,
+                                             std::optional<std::uint64_t> seed) {
+  auto pr = std::make_shared<Problem>();
+  pr->robot = scen.robot;
+  {
+    py::gil_scoped_release release;
+    const io::PreparedScenario p =
+        io::prepareScenario(scen.scenario, seed.value_or(scen.scenario.seed));
+    pr->environment = p.scenario.environment;
+    pr->targets = p.targets;
+    pr->poses = p.scenario.explicit_poses;
+    const auto grid = placement::gridPoses(p.scenario.regions);
+    pr->poses.insert(pr->poses.end(), grid.begin(), grid.end());
+    pr->map = std::make_shared<Map>();
+    pr->map->map = p.map;
+    pr->map->file = p.map_file;
+  }
+  return pr;
+}
+
+py::array_t<int> intArray(const std::vector<int>& v) {
+  py::array_t<int> out(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
+Eigen::MatrixXd rows(const std::vector<Eigen::VectorXd>& v, Eigen::Index cols) {
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(v.size()), cols);
+  for (std::size_t i = 0; i < v.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = v[i];
+  return out;
+}
+
+void bindProblem(py::module_& m) {
+  py::class_<Problem, std::shared_ptr<Problem>>(
+      m, "Problem",
+      "A planning problem from Python objects (world frame, m): target points + unit normals "
+      "(n x 3 each), candidate base poses (n x 3 rows x, y, yaw, or n x 4 x 4), optional "
+      "environment meshes and reachability map.")
+      .def(py::init(&makeProblem), "robot"_a, "targets"_a, "normals"_a, "poses"_a,
+           "environment"_a = py::none(), "map"_a = nullptr,
+           "environment: a list of {'name', 'vertices' (n x 3), 'triangles' (m x 3)} dicts or "
+           "(vertices, triangles) / (name, vertices, triangles) tuples. map: a pc.Map of this "
+           "robot; None: plan() loads or builds the map of config['reachability'] through the "
+           "map cache.")
+      .def_static("from_scenario", &problemFromScenario, "scenario"_a, "seed"_a = py::none(),
+                  "The problem a scenario describes for a seed (its target points, environment, "
+                  "candidate poses and map).")
+      .def_property_readonly("robot", [](const Problem& p) { return p.robot; })
+      .def_property_readonly("targets", [](const Problem& p) { return fromPoints(p.targets->p_W); })
+      .def_property_readonly("normals", [](const Problem& p) { return fromPoints(p.targets->n_W); })
+      .def_property_readonly("poses", [](const Problem& p) { return fromPlanarPoses(p.poses); })
+      .def_property_readonly("map", [](const Problem& p) { return p.map; })
+      .def_property_readonly("environment_names", [](const Problem& p) {
+        std::vector<std::string> names;
+        for (const auto& e : p.environment) names.push_back(e.name);
+        return names;
+      });
+}
+
+void bindSolution(py::module_& m) {
+  using Data = std::shared_ptr<SolutionData>;
+  py::class_<PartialRef>(m, "PartialSolution", "One base placement and its coverage trajectory.")
+      .def_property_readonly(
+          "pose_index", [](const PartialRef& p) { return p.get().pose_index; },
+          "index into the valid candidate poses (Solution.candidate_poses)")
+      .def_property_readonly(
+          "base_pose", [](const PartialRef& p) { return Eigen::Matrix4d(p.get().X_WB.matrix()); },
+          "4x4 base pose in the world")
+      .def_property_readonly("base_xyyaw",
+                             [](const PartialRef& p) {
+                               const auto& X = p.get().X_WB;
+                               return Eigen::Vector3d(X.translation().x(), X.translation().y(),
+                                                      yawOf(X));
+                             })
+      .def_property_readonly("reachable_points",
+                             [](const PartialRef& p) { return p.get().reachable_points; })
+      .def_property_readonly(
+          "covered_points", [](const PartialRef& p) { return intArray(p.get().plan.covered); },
+          "target ids this placement covers")
+      .def_property_readonly("covered_total",
+                             [](const PartialRef& p) { return p.get().covered_total; })
+      .def_property_readonly("path_length_m",
+                             [](const PartialRef& p) { return p.get().plan.path_length_m; })
+      .def_property_readonly("elapsed_s", [](const PartialRef& p) { return p.get().elapsed_s; })
+      .def_property_readonly(
+          "trajectory",
+          [](const PartialRef& p) {
+            return rows(p.get().plan.trajectory, p.data->prepared().robot->numPlanning());
+          },
+          "waypoints x dof joint values: transport -> guards -> transport")
+      .def_property_readonly("waypoint_guard",
+                             [](const PartialRef& p) { return p.get().plan.waypoint_guard; })
+      .def_property_readonly(
+          "guards",
+          [](const PartialRef& p) {
+            py::list out;
+            for (const auto& g : p.get().plan.guards) {
+              out.append(py::dict("joints"_a = g.q, "end_effector"_a = Eigen::Vector3d(g.p_W),
+                                  "covered"_a = intArray(g.covered)));
+            }
+            return out;
+          },
+          "[{'joints', 'end_effector' (world, m), 'covered' (target ids)}] in tour order")
+      .def_property_readonly("selected_guards",
+                             [](const PartialRef& p) { return p.get().plan.selected_guards; })
+      .def_property_readonly("edges_planned",
+                             [](const PartialRef& p) { return p.get().plan.edges_planned; })
+      .def_property_readonly("edges_solved",
+                             [](const PartialRef& p) { return p.get().plan.edges_solved; })
+      .def_property_readonly("edges_all_pairs",
+                             [](const PartialRef& p) { return p.get().plan.edges_all_pairs; })
+      .def("__repr__", [](const PartialRef& p) {
+        return "<placecover.PartialSolution " + std::to_string(p.index) + ": " +
+               std::to_string(p.get().plan.covered.size()) + " points, " +
+               std::to_string(p.get().plan.guards.size()) + " guards>";
+      });
+
+  py::class_<SolutionData, Data>(m, "Solution", "The result of pc.plan().")
+      .def_property_readonly(
+          "coverage", [](const Data& d) { return d->sol.coverage(); },
+          "covered fraction of the target points, 0..1")
+      .def_property_readonly("partial_solutions",
+                             [](const Data& d) {
+                               std::vector<PartialRef> out;
+                               for (std::size_t k = 0; k < d->sol.partials.size(); ++k) {
+                                 out.push_back({d, k});  // keeps the solution alive
+                               }
+                               return out;
+                             })
+      .def_property_readonly(
+          "covered", [](const Data& d) { return intArray(d->sol.covered); },
+          "covered target ids, ascending")
+      .def_property_readonly("target_count", [](const Data& d) { return d->sol.target_count; })
+      .def_property_readonly("target_points",
+                             [](const Data& d) { return fromPoints(d->prepared().targets->p_W); })
+      .def_property_readonly("target_normals",
+                             [](const Data& d) { return fromPoints(d->prepared().targets->n_W); })
+      .def_property_readonly(
+          "candidate_poses", [](const Data& d) { return fromPlanarPoses(d->prepared().G); },
+          "valid candidate poses (x, y, yaw); pose_index points here")
+      .def_property_readonly("guards", [](const Data& d) { return d->sol.guardCount(); })
+      .def_property_readonly("path_length_m", [](const Data& d) { return d->sol.pathLength(); })
+      .def_property_readonly("interrupted", [](const Data& d) { return d->sol.interrupted; })
+      .def_property_readonly("total_s", [](const Data& d) { return d->sol.total_s; })
+      .def_property_readonly(
+          "config", [](const Data& d) { return configToDict(d->config); },
+          "every resolved setting of the run")
+      .def_property_readonly(
+          "metrics", [](const Data& d) { return toPython(metricsJson(*d)); },
+          "solution.json's metrics")
+      .def(
+          "to_json", [](const Data& d, int indent) { return solutionJson(*d).dump(indent); },
+          "indent"_a = 1,
+          "solution.json as text (a Scenario's plan: the CLI's document, which ends with a "
+          "newline in the file).")
+      .def(
+          "to_dict", [](const Data& d) { return toPython(solutionJson(*d)); },
+          "solution.json as Python objects")
+      .def(
+          "save",
+          [](const Data& d, const std::filesystem::path& path) {
+            io::writeJson(path, solutionJson(*d));
+          },
+          "path"_a, "Writes solution.json (atomically) for `placecover report`.")
+      .def("__len__", [](const Data& d) { return d->sol.partials.size(); })
+      .def("__repr__", [](const Data& d) {
+        char line[128];
+        std::snprintf(
+            line, sizeof line, "<placecover.Solution %zu partial solutions, coverage %.3f%s>",
+            d->sol.partials.size(), d->sol.coverage(), d->sol.interrupted ? ", interrupted" : "");
+        return std::string(line);
+      });
+}
+
+}  // namespace
+
+void bindPlanning(py::module_& m) {
+  bindProblem(m);
+  bindSolution(m);
+  m.def("plan", &planScenario, "scenario"_a, py::kw_only(), "seed"_a = py::none(), "threads"_a = 0,
+        "progress"_a = py::none(), "config"_a = py::none(),
+        "Plans a scenario as `placecover plan` does (seed: the scenario's by default; threads 0: "
+        "all cores). progress(solution) is called after each partial solution; config overrides "
+        "settings (nested or dotted keys). The GIL is released while planning.");
+  m.def("plan", &planProblem, "problem"_a, py::kw_only(), "config"_a = py::none(),
+        "seed"_a = py::none(), "threads"_a = 0, "progress"_a = py::none(),
+        "Plans a Problem with the default settings (mode best) overridden by config.");
+  m.def(
+      "sample_targets",
+      [](const Points& vertices, const py::handle& triangles, int count, std::uint64_t seed) {
+        const auto mesh = toMesh(vertices, triangles, "sample_targets");
+        const auto t = pipeline::sampleTargets(mesh, count, seed);
+        return py::make_tuple(fromPoints(t->p_W), fromPoints(t->n_W));
+      },
+      "vertices"_a, "triangles"_a, "count"_a, "seed"_a = 1,
+      "(points, normals): count points drawn area-weighted from a mesh, as the CLI samples a "
+      "scenario's targets for a seed.");
+}
+
+}  // namespace placecover::python

@@ -1,0 +1,138 @@
+"""pc.plan on a Scenario: results, the CLI's JSON, progress callbacks, the GIL, overrides."""
+import json
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import placecover as pc
+from conftest import SMALL
+
+
+def test_scenario_attributes(small_scenario):
+    s = small_scenario
+    assert s.name == "small_humanoid" and s.seed == 3
+    assert s.robot.name == "humanoid"
+    assert s.target_names == ["table_top"] and "table" in s.environment_names
+    assert s.poses.shape == (4, 3)
+    assert s.config["algorithm"]["target_points"] == 60
+
+
+def test_plan_small_humanoid(small_solution):
+    sol = small_solution
+    assert 0 < sol.coverage <= 1
+    assert len(sol.partial_solutions) >= 1 and len(sol) == len(sol.partial_solutions)
+    assert sol.target_count == 60 and sol.target_points.shape == (60, 3)
+    assert len(sol.covered) == round(sol.coverage * 60)
+    assert not sol.interrupted and sol.config["seed"] == 3
+    covered = set()
+    for part in sol.partial_solutions:
+        assert part.base_pose.shape == (4, 4)
+        assert part.trajectory.shape[1] == 8 and len(part.trajectory) >= 2
+        assert len(part.guards) >= 1 and part.guards[0]["joints"].shape == (8,)
+        assert part.path_length_m > 0
+        covered |= set(part.covered_points.tolist())
+    assert covered == set(sol.covered.tolist())
+
+
+@pytest.fixture(scope="module")
+def cli_solution(cli, tmp_path_factory):
+    out = tmp_path_factory.mktemp("cli")
+    subprocess.run([cli, "plan", str(SMALL), "--seed", "3", "--threads", "1", "--out", str(out)],
+                   check=True, capture_output=True)
+    return json.loads((out / "solution.json").read_text())
+
+
+def test_to_json_is_the_cli_document(small_solution, cli_solution):
+    doc = json.loads(small_solution.to_json())
+    assert doc == small_solution.to_dict()
+    assert set(doc) == set(cli_solution)
+    assert set(doc["metrics"]) == set(cli_solution["metrics"])
+    assert set(doc["partial_solutions"][0]) == set(cli_solution["partial_solutions"][0])
+    assert doc["config"] == cli_solution["config"]
+    assert doc["scenario"]["seed"] == cli_solution["scenario"]["seed"] == 3
+    # The same plan (at another thread count): same placements, same covered points.
+    assert doc["metrics"]["partial_solutions"] == cli_solution["metrics"]["partial_solutions"]
+    assert doc["metrics"]["covered_points"] == cli_solution["metrics"]["covered_points"]
+    assert [p["covered_points"] for p in doc["partial_solutions"]] == \
+        [p["covered_points"] for p in cli_solution["partial_solutions"]]
+    assert doc["metrics"]["coverage"] == pytest.approx(small_solution.coverage)
+
+
+def test_save_writes_solution_json(small_solution, tmp_path):
+    small_solution.save(tmp_path / "solution.json")
+    assert json.loads((tmp_path / "solution.json").read_text()) == small_solution.to_dict()
+
+
+def test_progress_callback_gets_each_partial_solution(small_scenario, small_solution):
+    seen = []
+    sol = pc.plan(small_scenario, seed=3, threads=2,
+                  progress=lambda s: seen.append((len(s.partial_solutions), s.coverage)))
+    assert seen, "progress was not called"
+    assert [n for n, _ in seen] == list(range(1, len(seen) + 1))
+    assert all(0 < c <= 1 for _, c in seen)
+    assert sol.coverage == small_solution.coverage
+    assert len(sol.partial_solutions) <= len(seen)  # pruning may drop redundant ones at the end
+
+
+def test_exception_in_progress_stops_the_plan_and_propagates(small_scenario):
+    calls = []
+
+    def fail(s):
+        calls.append(len(s.partial_solutions))
+        raise KeyError("stop here")
+
+    with pytest.raises(KeyError, match="stop here"):
+        pc.plan(small_scenario, seed=3, threads=2, progress=fail)
+    assert calls == [1]
+    # The module is still usable afterwards.
+    assert pc.plan(small_scenario, seed=3, threads=1).coverage > 0
+
+
+def test_gil_is_released_while_planning(small_scenario):
+    ticks = 0
+    done = threading.Event()
+    result = {}
+
+    def run():
+        result["sol"] = pc.plan(small_scenario, seed=5, threads=1,
+                                progress=lambda s: result.setdefault("thread",
+                                                                     threading.get_ident()))
+        done.set()
+
+    t = threading.Thread(target=run)
+    t.start()
+    while not done.is_set():
+        ticks += 1
+        time.sleep(0.001)
+    t.join()
+    assert result["sol"].coverage > 0
+    assert result.get("thread") == t.ident  # the callback ran on the planning thread
+    assert ticks > 5  # the main thread kept running Python code during the plan
+
+
+def test_config_overrides_and_seed(small_scenario, small_solution):
+    one = pc.plan(small_scenario, seed=3, threads=2, config={"algorithm": {"max_placements": 1}})
+    assert len(one.partial_solutions) == 1
+    assert one.config["algorithm"]["max_placements"] == 1
+    assert one.to_dict()["config"]["algorithm"]["max_placements"] == 1
+    other = pc.plan(small_scenario, seed=4, threads=2)
+    assert other.config["seed"] == 4
+    assert not np.array_equal(other.target_points, small_solution.target_points)
+    with pytest.raises(ValueError, match="algorithm.f_max"):
+        pc.plan(small_scenario, config={"algorithm": {"f_max": 0}})
+
+
+def test_ctrl_c_stops_the_plan(small_scenario):
+    import _thread
+    calls = []
+
+    def interrupt(s):
+        calls.append(len(s.partial_solutions))
+        _thread.interrupt_main()  # as Ctrl-C: noticed once the callback returns
+
+    with pytest.raises(KeyboardInterrupt):
+        pc.plan(small_scenario, seed=3, threads=2, progress=interrupt)
+    assert calls == [1]
