@@ -5,10 +5,9 @@ set_target_properties(placecover PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_B
 # The report command inlines the viewer bundle built by scripts/setup.sh (read at run time).
 target_compile_definitions(placecover PRIVATE
                            PLACECOVER_VIEWER_BUNDLE="${PROJECT_SOURCE_DIR}/viewer/dist/bundle.js")
-# Installed as bin/placecover. The bundle is copied to share/placecover/viewer/bundle.js when it
-# exists, but the compiled-in path above stays the source tree: an installed CLI without the
-# source tree needs PLACECOVER_VIEWER_BUNDLE=<prefix>/share/placecover/viewer/bundle.js for
-# `placecover report`.
+# Installed as bin/placecover, the bundle as share/placecover/viewer/bundle.js: `report` uses the
+# compiled-in path when it exists, else the installed one beside the binary
+# (PLACECOVER_VIEWER_BUNDLE overrides both).
 install(TARGETS placecover RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/viewer/dist/bundle.js
         DESTINATION ${CMAKE_INSTALL_DATADIR}/placecover/viewer OPTIONAL)

@@ -23,11 +23,20 @@ struct ReportCliOptions {
   std::string scenario;
 };
 
-/// The viewer bundle: $PLACECOVER_VIEWER_BUNDLE, else the path fixed at build time.
+/// The viewer bundle: $PLACECOVER_VIEWER_BUNDLE, else the build's path, else the one an install
+/// puts beside the binary (<prefix>/share/placecover/viewer/bundle.js).
 std::filesystem::path viewerBundle() {
   const char* env = std::getenv("PLACECOVER_VIEWER_BUNDLE");
-  return env != nullptr && *env != '\0' ? std::filesystem::path(env)
-                                        : std::filesystem::path(PLACECOVER_VIEWER_BUNDLE);
+  if (env != nullptr && *env != '\0') return env;
+  const std::filesystem::path built(PLACECOVER_VIEWER_BUNDLE);
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(built, ec)) return built;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = exe.parent_path().parent_path() / "share/placecover/viewer/bundle.js";
+    if (std::filesystem::is_regular_file(installed, ec)) return installed;
+  }
+  return built;
 }
 }  // namespace
 
