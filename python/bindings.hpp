@@ -88,7 +88,7 @@ py::object toPython(const nlohmann::json& value);
 /// "reachability": {...}} (every setting of pipeline/settings.hpp).
 py::dict configToDict(pipeline::PlannerConfig config);
 /// The same tree as JSON.
-nlohmann::json configToJson(pipeline::PlannerConfig config);
+nlohmann::json configToJson(const pipeline::PlannerConfig& config);
 /// @p base with the settings of @p dict applied (nested by section or flat dotted keys; an
 /// algorithm.mode first resets that mode's defaults, as the CLI's --mode) and validated.
 /// @param keep_clearance the mode keeps task.clearance (it was given explicitly)

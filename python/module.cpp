@@ -66,8 +66,9 @@ std::vector<Eigen::Isometry3d> toPoses(const PoseArray& value, const std::string
   std::vector<Eigen::Isometry3d> out;
   if (value.ndim() == 2 && value.shape(1) == 3) {
     const auto r = value.unchecked<2>();
-    for (py::ssize_t i = 0; i < r.shape(0); ++i)
+    for (py::ssize_t i = 0; i < r.shape(0); ++i) {
       out.push_back(planarPose(r(i, 0), r(i, 1), r(i, 2)));
+    }
   } else if (value.ndim() == 3 && value.shape(1) == 4 && value.shape(2) == 4) {
     const auto r = value.unchecked<3>();
     for (py::ssize_t i = 0; i < r.shape(0); ++i) {
@@ -365,7 +366,7 @@ py::array_t<float> query(const Map& m, const Points& points, const py::object& d
   if (max_angle.is_none()) {
     m.map->quality(p, d, std::span<float>(q, p.size()));
   } else {
-    const double a = max_angle.cast<double>();
+    const auto a = max_angle.cast<double>();
     for (std::size_t i = 0; i < p.size(); ++i) q[i] = m.map->quality(p[i], d[i], a);
   }
   return out;

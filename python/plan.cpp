@@ -131,7 +131,7 @@ py::dict configToDict(pipeline::PlannerConfig config) {
   return out;
 }
 
-nlohmann::json configToJson(pipeline::PlannerConfig config) {
+nlohmann::json configToJson(const pipeline::PlannerConfig& config) {
   return io::plannerConfigToJson(config);
 }
 
@@ -145,8 +145,9 @@ pipeline::PlannerConfig configFromDict(pipeline::PlannerConfig c, const py::hand
     bool mode_given = false;
     bool clearance_given = false;
     for (const auto& [path, value] : pairs) {
+      const std::string& key = path;
       const auto it = std::find_if(settings.begin(), settings.end(),
-                                   [&](const pipeline::Setting& s) { return s.path() == path; });
+                                   [&](const pipeline::Setting& s) { return s.path() == key; });
       if (it == settings.end()) throw InvalidArgument(unknownKey(path, settings));
       resolved.emplace_back(&*it, value);
       mode_given = mode_given || path == "algorithm.mode";

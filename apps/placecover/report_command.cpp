@@ -28,12 +28,12 @@ struct ReportCliOptions {
 std::filesystem::path viewerBundle() {
   const char* env = std::getenv("PLACECOVER_VIEWER_BUNDLE");
   if (env != nullptr && *env != '\0') return env;
-  const std::filesystem::path built(PLACECOVER_VIEWER_BUNDLE);
+  std::filesystem::path built(PLACECOVER_VIEWER_BUNDLE);
   std::error_code ec;
   if (std::filesystem::is_regular_file(built, ec)) return built;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const auto installed = exe.parent_path().parent_path() / "share/placecover/viewer/bundle.js";
+    auto installed = exe.parent_path().parent_path() / "share/placecover/viewer/bundle.js";
     if (std::filesystem::is_regular_file(installed, ec)) return installed;
   }
   return built;

@@ -77,8 +77,9 @@ ConfigProblem checkRules(const AlgorithmConfig& al) {
             "paper uses guards random, edges birrt_eager, tour mst and no guard "
             "pruning"};
   }
-  if (paper && al.prune_redundant)
+  if (paper && al.prune_redundant) {
     return {"algorithm.prune_redundant", "mode paper does not prune"};
+  }
   return {};
 }
 }  // namespace

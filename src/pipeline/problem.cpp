@@ -66,8 +66,9 @@ PreparedProblem prepare(const Problem& problem, const coverage::TaskSettings& ta
 
 std::shared_ptr<const coverage::TargetPoints> sampleTargets(const geometry::TriangleMesh& surface,
                                                             int count, std::uint64_t seed) {
-  if (count < 1)
+  if (count < 1) {
     throw InvalidArgument("sampleTargets: expected count >= 1, got " + std::to_string(count));
+  }
   Rng rng(deriveSeed(seed, {kTargetStream}));
   const auto samples = geometry::sampleSurface(surface, static_cast<std::size_t>(count), rng);
   return std::make_shared<const coverage::TargetPoints>(samples.points, samples.normals);

@@ -22,11 +22,11 @@ namespace placecover::pipeline {
 const std::vector<StrategyInfo>& strategies() {
   static const std::vector<StrategyInfo> kAll = [] {
     std::vector<StrategyInfo> all = {
-#define PLACECOVER_GUARDS(name, factory, description) {"guards", name, description, &factory},
+#define PLACECOVER_GUARDS(name, factory, description) {"guards", name, description, &(factory)},
 #define PLACECOVER_EDGES(name, factory, description) \
-  {"edges", name, description, nullptr, &factory},
+  {"edges", name, description, nullptr, &(factory)},
 #define PLACECOVER_TOUR(name, factory, description) \
-  {"tour", name, description, nullptr, nullptr, &factory},
+  {"tour", name, description, nullptr, nullptr, &(factory)},
 #define PLACECOVER_CHOICE(kind, name, description) {kind, name, description},
 #include "strategies.def"
 #undef PLACECOVER_GUARDS
