@@ -52,7 +52,9 @@ void checkTree(const YAML::Node& root, const std::string& file) {
                                     "keys must be plain names"));
       }
       const std::string& key = kv.first.Scalar();
-      const std::string child = path.empty() ? key : path + "." + key;
+      std::string child = path;
+      if (!child.empty()) child += '.';
+      child += key;
       const auto [it, fresh] = lines.emplace(key, lineOf(kv.first));
       if (!fresh) {
         throw ParseError(file, limits::printable("key '" + child + "' is given twice (lines " +

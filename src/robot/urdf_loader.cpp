@@ -282,8 +282,16 @@ void checkNumbers(const tinyxml2::XMLElement& e, const std::string& source) {
         if (!parseNumber(token, v)) break;
         std::string why = std::isfinite(v) ? rangeError(tag, attr, v) : "expected a finite number";
         if (why.empty()) continue;
-        throw ParseError(source, limits::printable(originOwner(*c) + " <" + tag + " " + attr +
-                                                   "=\"" + text + "\">: " + why));
+        std::string what = originOwner(*c);
+        what += " <";
+        what += tag;
+        what += " ";
+        what += attr;
+        what += "=\"";
+        what += text;
+        what += "\">: ";
+        what += why;
+        throw ParseError(source, limits::printable(what));
       }
     }
     checkNumbers(*c, source);
