@@ -6,6 +6,7 @@
 
 #include "placecover/core/atomic_file.hpp"
 #include "placecover/core/error.hpp"
+#include "placecover/core/limits.hpp"
 #include "placecover/core/log.hpp"
 #include "placecover/io/solution_json.hpp"
 #include "report_internal.hpp"
@@ -293,14 +294,10 @@ json seriesFromSolution(const json& placements) {
 }
 
 json readJsonFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  if (!in || fs::is_directory(path, ec)) throw ParseError(path.string(), "cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
+  const std::string text = limits::readInputFile(path, limits::kMaxTextFileBytes);
   try {
-    return json::parse(s.str());
-  } catch (const json::parse_error& e) {
+    return json::parse(text);
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e4000
     std::string what = e.what();
     const auto pos = what.find("] ");
     if (pos != std::string::npos) what = what.substr(pos + 2);

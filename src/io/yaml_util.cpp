@@ -1,5 +1,8 @@
 #include "placecover/io/yaml_util.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -65,6 +68,62 @@ void checkTree(const YAML::Node& root, const std::string& file) {
   }
 }
 
+// Records whether a document holds anything and where its first node is.
+class DocumentScan : public YAML::EventHandler {
+ public:
+  bool content = false;
+  YAML::Mark start;
+  void OnDocumentStart(const YAML::Mark& /*mark*/) override { content = false; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t /*anchor*/) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                const std::string& /*value*/) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& /*tag*/,
+                       YAML::anchor_t /*anchor*/, YAML::EmitterStyle::value /*style*/) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                  YAML::EmitterStyle::value /*style*/) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (!content) start = mark;
+    content = true;
+  }
+};
+
+// One document only (empty ones after it are fine). Bounded: yaml-cpp 0.7 reports empty
+// documents forever after a stray ',' behind a flow mapping ("{a: 1},"), where LoadAll never
+// returns. @throws YAML::Exception for malformed YAML.
+void checkDocuments(const std::string& text, const std::string& file) {
+  constexpr int kMaxDocuments = 1000;
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentScan scan;
+  int documents = 0;
+  int second_line = -1;
+  while (parser.HandleNextDocument(scan)) {
+    ++documents;
+    if (documents > 1 && scan.content && second_line < 0) second_line = scan.start.line + 1;
+    if (documents > kMaxDocuments) {
+      throw ParseError(file, "malformed YAML: more than " + std::to_string(kMaxDocuments) +
+                                 " documents (a stray character after the document?)");
+    }
+  }
+  if (second_line > 0) {
+    throw ParseError(file, "holds " + std::to_string(documents) +
+                               " YAML documents (a second one starts at line " +
+                               std::to_string(second_line) + "); expected one");
+  }
+}
+
 }  // namespace
 
 YamlNode YamlNode::loadFile(const std::filesystem::path& file) {
@@ -72,21 +131,14 @@ YamlNode YamlNode::loadFile(const std::filesystem::path& file) {
 }
 
 YamlNode YamlNode::loadText(const std::string& text, const std::string& file) {
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    checkDocuments(text, file);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ParseError(file, limits::printable("malformed YAML at line " +
                                              std::to_string(e.mark.line + 1) + ": " + e.msg));
   }
-  for (std::size_t i = 1; i < docs.size(); ++i) {
-    if (docs[i] && !docs[i].IsNull()) {
-      throw ParseError(file, "holds " + std::to_string(docs.size()) +
-                                 " YAML documents (a second one starts at line " + lineOf(docs[i]) +
-                                 "); expected one");
-    }
-  }
-  const YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
   if (!root || root.IsNull()) throw ParseError(file, "file is empty");
   if (!root.IsMap()) throw ParseError(file, "top level must be a mapping of keys");
   checkTree(root, file);

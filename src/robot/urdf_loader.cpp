@@ -387,8 +387,16 @@ RobotDescription parseUrdf(const std::string& xml, const std::string& source,
   d.base_link = root ? root->name : "";
   int best_depth = -1;
   for (const auto& [name, link] : urdf_model->links_) {
+    // urdfdom accepts joints that form a cycle (a link that is its own ancestor): a chain longer
+    // than the number of links is one.
     int depth = 0;
-    for (auto p = link->getParent(); p; p = p->getParent()) ++depth;
+    const int most = static_cast<int>(urdf_model->links_.size());
+    for (auto p = link->getParent(); p; p = p->getParent()) {
+      if (++depth > most) {
+        throw ParseError(source, limits::printable("the joints form a cycle through link '" +
+                                                   name + "' (a URDF must be a tree)"));
+      }
+    }
     if (depth > best_depth) {
       best_depth = depth;
       d.tool_link = name;

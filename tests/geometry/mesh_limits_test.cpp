@@ -76,5 +76,18 @@ TEST(MeshLimits, OnlyRegularFiles) {
             (dir.path() / "none.stl").string() + ": mesh file not found");
 }
 
+// Found by fuzz/mesh_fuzzer: assimp 5.2 aborts or allocates gigabytes on a Collada primitive
+// without <input> or <p>.
+TEST(MeshLimits, ColladaPrimitiveWithoutInputsIsRefused) {
+  testing::TempDir dir;
+  const auto dae = dir.write(
+      "bad.dae",
+      "<?xml version=\"1.0\"?><COLLADA><library_geometries><geometry id=\"g\"><mesh>"
+      "<source id=\"s\"><float_array id=\"f\" count=\"3\">0 0 0</float_array></source>"
+      "<triangles count=\"1\"></triangles></mesh></geometry></library_geometries></COLLADA>");
+  EXPECT_THAT(errorOf(dae), HasSubstr(dae.string() + ": Collada <triangles> at byte "));
+  EXPECT_THAT(errorOf(dae), HasSubstr("has no <input> or no <p> indices"));
+}
+
 }  // namespace
 }  // namespace placecover::geometry

@@ -145,6 +145,14 @@ TEST(YamlLimits, ExtraDocumentsAreRefused) {
   EXPECT_EQ(errorOf([] { YamlNode::loadText("a: 1\n...\n", "f.yaml"); }), "(no error)");
 }
 
+// Found by fuzz/scenario_fuzzer: YAML::LoadAll never returned on a stray ',' after a flow
+// mapping (one empty document after another, memory without bound).
+TEST(YamlLimits, StrayCommaAfterTheDocumentEndsWithAnError) {
+  EXPECT_EQ(errorOf([] { YamlNode::loadText("{a: 1},", "f.yaml"); }),
+            "f.yaml: malformed YAML: more than 1000 documents (a stray character after the "
+            "document?)");
+}
+
 TEST(YamlLimits, BinaryBytesAreEscapedInMessages) {
   const std::string msg = errorOf([] { YamlNode::loadText("x: 1\n", "f.yaml").allowOnly({"y"}); });
   EXPECT_EQ(msg, "f.yaml: unknown key 'x'");

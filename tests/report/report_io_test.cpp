@@ -73,7 +73,9 @@ TEST(ReportInput, MissingMalformedAndUnknownFiles) {
   check(tmp.write("other.json", R"({"format": "csv"})"),
         R"(expected "placecover-solution" or "placecover-evaluation", got "csv")");
   check(tmp.write("list.json", "[1, 2]"), "expected an object");
-  check(tmp.path(), "cannot open file");
+  check(tmp.path(), "not a regular file (a directory)");
+  // Found by fuzz/report_fuzzer: a number nlohmann::json cannot hold escaped as exit 3.
+  check(tmp.write("huge.json", R"({"format": 1e4000})"), "malformed JSON");
 }
 
 TEST(ReportInput, RelativeScenarioFileResolvesAgainstTheSolutionFolder) {

@@ -160,5 +160,14 @@ TEST(RobotModelLimits, HugeJointLimitsAreRefused) {
   }
 }
 
+// Found by fuzz/urdf_fuzzer: urdfdom accepts a joint whose parent is its child; the default tool
+// search walked getParent() forever.
+TEST(UrdfLimits, JointCycleIsRefused) {
+  const std::string xml =
+      "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" "
+      "type=\"fixed\"><parent link=\"b\"/><child link=\"b\"/></joint></robot>";
+  EXPECT_THAT(errorOf(xml), HasSubstr("the joints form a cycle through link"));
+}
+
 }  // namespace
 }  // namespace placecover::robot
