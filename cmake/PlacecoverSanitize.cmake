@@ -58,8 +58,16 @@ if(NOT PLACECOVER_SANITIZE STREQUAL "")
 endif()
 
 if(PLACECOVER_FUZZ)
-  # Coverage feedback in every project library; the harnesses link libFuzzer (fuzz/).
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Coverage feedback in every project library (except what fuzz/coverage_ignorelist.txt names:
+  # numeric code and library templates); the harnesses link libFuzzer (fuzz/).
+  # The list's hash in the command line makes every object depend on the list's content.
+  set(_placecover_ignorelist ${PROJECT_SOURCE_DIR}/fuzz/coverage_ignorelist.txt)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_placecover_ignorelist})
+  file(MD5 ${_placecover_ignorelist} _placecover_ignorelist_md5)
+  string(SUBSTRING ${_placecover_ignorelist_md5} 0 12 _placecover_ignorelist_md5)
+  add_compile_options(-fsanitize=fuzzer-no-link
+                      -fsanitize-coverage-ignorelist=${_placecover_ignorelist}
+                      -DPLACECOVER_FUZZ_IGNORELIST=${_placecover_ignorelist_md5})
   add_link_options(-fsanitize=fuzzer-no-link)
   message(STATUS "placecover: libFuzzer instrumentation on every project target")
 endif()

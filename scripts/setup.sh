@@ -11,6 +11,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-tools
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  clang-14 libclang-rt-14-dev
   chromium
 )
 missing=()

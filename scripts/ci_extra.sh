@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# The CI's hardening step, after scripts/test.sh: the unit tests under ASan + UBSan
+# (scripts/sanitize.sh) and every fuzz harness for FUZZ_SECONDS (default 30) each
+# (scripts/fuzz.sh). Fails when either finds anything. Both keep their build folders (build-asan,
+# build-fuzz) and use ccache, so with a warm cache the builds are relinks (docs/benchmarks.md,
+# "Fuzzing", has the measured times).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${FUZZ_SECONDS:-30}
+# A fixed libFuzzer seed: every CI run explores the same inputs (longer, random campaigns:
+# scripts/fuzz.sh SECONDS). Fixed findings are fuzzed into as well (no known-issue skips).
+export FUZZ_SEED=${FUZZ_SEED:-1}
+export FUZZ_SKIP_KNOWN=${FUZZ_SKIP_KNOWN:-0}
+status=0
+start=$(date +%s)
+scripts/sanitize.sh || status=1
+mid=$(date +%s)
+# Two harnesses at a time on a machine with two or more cores (each uses one).
+FUZZ_PARALLEL=${FUZZ_PARALLEL:-$(($(nproc) >= 2 ? 2 : 1))} scripts/fuzz.sh "$seconds" || status=1
+end=$(date +%s)
+echo "ci_extra.sh: sanitizer step $((mid - start)) s, fuzz step $((end - mid)) s" \
+  "($([[ $status -eq 0 ]] && echo "no findings" || echo FAILED))"
+exit "$status"
