@@ -393,8 +393,8 @@ RobotDescription parseUrdf(const std::string& xml, const std::string& source,
     const int most = static_cast<int>(urdf_model->links_.size());
     for (auto p = link->getParent(); p; p = p->getParent()) {
       if (++depth > most) {
-        throw ParseError(source, limits::printable("the joints form a cycle through link '" +
-                                                   name + "' (a URDF must be a tree)"));
+        throw ParseError(source, limits::printable("the joints form a cycle through link '" + name +
+                                                   "' (a URDF must be a tree)"));
       }
     }
     if (depth > best_depth) {
