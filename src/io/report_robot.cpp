@@ -161,8 +161,9 @@ nlohmann::json motionData(const robot::RobotModel& model, const Eigen::Isometry3
       for (Eigen::Index j = 0; j < dq.size(); ++j) {
         dt = std::max(dt, std::abs(dq[j]) / jointSpeed(model, static_cast<int>(j)));
       }
-      const int n = std::clamp(static_cast<int>(std::ceil(dq.cwiseAbs().maxCoeff() / kStep)), 1,
-                               kMaxSubdivisions);
+      // Clamped as a double: a far-off waypoint (1e300 rad) must not overflow the int.
+      const int n = static_cast<int>(std::clamp(std::ceil(dq.cwiseAbs().maxCoeff() / kStep), 1.0,
+                                                static_cast<double>(kMaxSubdivisions)));
       for (int s = 1; s <= n; ++s) {
         const double f = static_cast<double>(s) / n;
         addFocus(waypoints[i - 1] + f * dq, t + f * dt);

@@ -203,6 +203,22 @@ TEST_F(ReportData, SegmentTimeIsTheSlowestJointAtItsVelocityLimit) {
   EXPECT_NEAR(times[1].get<double>() - times[0].get<double>(), dt, 2e-4);
 }
 
+TEST_F(ReportData, AFarOffWaypointIsDrawnWithTheCappedNumberOfSamples) {
+  // A hand-edited waypoint 1e300 rad away: the segment gets the cap of 64 focus samples (the
+  // sample count was cast to int before it was clamped: undefined, and 1 sample on x86).
+  json sol = solution();
+  json& wps = sol["partial_solutions"][0]["trajectory"]["waypoints"];
+  ASSERT_GE(wps.size(), 1U);
+  json far = wps[0];
+  far[0] = far[0].get<double>() + 1e300;
+  wps = json::array({wps[0], far});
+  const json d = io::solutionReportData(sol, "out/solution.json");
+  const json& p = d["placements"][0];
+  EXPECT_EQ(p["waypoints"].size(), 2U);
+  EXPECT_EQ(p["focus_times"].size(), 1U + 64U);
+  EXPECT_GT(p["duration_s"].get<double>(), 1e299);
+}
+
 TEST_F(ReportData, ChartSeriesOfASingleRun) {
   const json& f7 = data()["charts"]["fig7"];
   const json& parts = solution()["partial_solutions"];
