@@ -8,9 +8,9 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <sstream>
-#include <string_view>
 #include <utility>
 
+#include "collada_check.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/core/limits.hpp"
 
@@ -67,43 +67,14 @@ void collectNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& pa
   for (unsigned c = 0; c < node->mNumChildren; ++c) collectNode(scene, node->mChildren[c], M, out);
 }
 
-// assimp 5.2 aborts (ai_assert) or allocates gigabytes on a Collada primitive without an <input>
-// or without <p> indices: such a file is refused before assimp reads it.
-void checkColladaPrimitives(const std::filesystem::path& path) {
+// Collada files are checked before assimp reads them (collada_check.hpp).
+void checkColladaFile(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext != ".dae") return;
-  const std::string xml = limits::readInputFile(path, limits::kMaxMeshFileBytes, "mesh file");
-  static constexpr std::string_view kPrimitives[] = {"triangles",  "polylist", "polygons", "lines",
-                                                     "linestrips", "trifans",  "tristrips"};
-  for (const std::string_view name : kPrimitives) {
-    const std::string open = "<" + std::string(name);
-    const std::string close = "</" + std::string(name);
-    for (auto at = xml.find(open); at != std::string::npos; at = xml.find(open, at + 1)) {
-      const std::size_t after = at + open.size();
-      if (after >= xml.size() || std::isalnum(static_cast<unsigned char>(xml[after])) != 0 ||
-          xml[after] == '_') {
-        continue;  // a longer tag name (<linestrips> for <lines)
-      }
-      const auto tag_end = xml.find('>', at);
-      const auto body_end = tag_end == std::string::npos ? tag_end : xml.find(close, tag_end);
-      const std::string_view body =
-          tag_end == std::string::npos || xml[tag_end - 1] == '/'
-              ? std::string_view()
-              : std::string_view(xml).substr(tag_end, body_end == std::string::npos
-                                                          ? std::string::npos
-                                                          : body_end - tag_end);
-      const bool has_p =
-          body.find("<p>") != std::string_view::npos || body.find("<p ") != std::string_view::npos;
-      if (body.find("<input") == std::string_view::npos || !has_p) {
-        throw ParseError(path.string(), "Collada <" + std::string(name) + "> at byte " +
-                                            std::to_string(at) +
-                                            " has no <input> or no <p> indices (assimp cannot "
-                                            "read such a primitive)");
-      }
-    }
-  }
+  detail::checkCollada(limits::readInputFile(path, limits::kMaxMeshFileBytes, "mesh file"),
+                       path.string());
 }
 }  // namespace
 
@@ -117,7 +88,7 @@ TriangleMesh loadMesh(const std::filesystem::path& path, const Eigen::Vector3d& 
         << ") must be finite and non-zero";
     throw ParseError(path.string(), msg.str());
   }
-  checkColladaPrimitives(path);
+  checkColladaFile(path);
   Assimp::Importer importer;
   // Mesh data is meant in the frame it was authored in (a URDF link frame, a scenario part), as
   // MoveIt's geometric_shapes and RViz read it. assimp would turn every Collada scene into its own

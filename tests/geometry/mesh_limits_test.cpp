@@ -76,6 +76,45 @@ TEST(MeshLimits, OnlyRegularFiles) {
             (dir.path() / "none.stl").string() + ": mesh file not found");
 }
 
+/// A Collada quad (4 vertices, 2 triangles) whose parts can be replaced one at a time.
+struct ColladaQuad {
+  std::string array =
+      R"(<float_array id="pos-array" count="12">0 0 0 1 0 0 1 1 0 0 1 0</float_array>)";
+  std::string accessor = R"(<accessor source="#pos-array" count="4" stride="3">)";
+  std::string primitive =
+      R"(<triangles count="2"><input semantic="VERTEX" source="#vtx" offset="0"/>
+      <p>0 1 2 0 2 3</p></triangles>)";
+  std::string text() const {
+    return R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <library_geometries><geometry id="quad"><mesh>
+    <source id="pos">)" +
+           array + "<technique_common>" + accessor +
+           R"(<param name="X" type="float"/><param name="Y" type="float"/>
+      <param name="Z" type="float"/></accessor></technique_common></source>
+    <vertices id="vtx"><input semantic="POSITION" source="#pos"/></vertices>
+    )" + primitive +
+           R"(
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="scene"><node id="part">
+    <instance_geometry url="#quad"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)";
+  }
+};
+
+TEST(MeshLimits, AConsistentColladaQuadLoads) {
+  testing::TempDir dir;
+  const auto mesh = loadMesh(dir.write("quad.dae", ColladaQuad().text()));
+  EXPECT_EQ(mesh.vertices.size(), 4U);
+  EXPECT_EQ(mesh.triangles.size(), 2U);
+  ColladaQuad polylist;
+  polylist.primitive = R"(<polylist count="1"><input semantic="VERTEX" source="#vtx" offset="0"/>
+      <vcount>4</vcount><p>0 1 2 3</p></polylist>)";
+  EXPECT_EQ(loadMesh(dir.write("polylist.dae", polylist.text())).triangles.size(), 2U);
+}
+
 // Found by fuzz/mesh_fuzzer: assimp 5.2 aborts or allocates gigabytes on a Collada primitive
 // without <input> or <p>.
 TEST(MeshLimits, ColladaPrimitiveWithoutInputsIsRefused) {
@@ -85,8 +124,79 @@ TEST(MeshLimits, ColladaPrimitiveWithoutInputsIsRefused) {
       "<?xml version=\"1.0\"?><COLLADA><library_geometries><geometry id=\"g\"><mesh>"
       "<source id=\"s\"><float_array id=\"f\" count=\"3\">0 0 0</float_array></source>"
       "<triangles count=\"1\"></triangles></mesh></geometry></library_geometries></COLLADA>");
-  EXPECT_THAT(errorOf(dae), HasSubstr(dae.string() + ": Collada <triangles> at byte "));
-  EXPECT_THAT(errorOf(dae), HasSubstr("has no <input> or no <p> indices"));
+  EXPECT_EQ(errorOf(dae), dae.string() +
+                              ": Collada <triangles> at line 1: no <input> (assimp cannot read "
+                              "such a primitive)");
+  ColladaQuad no_p;
+  no_p.primitive = R"(<triangles count="2"><input semantic="VERTEX" source="#vtx" offset="0"/>
+      </triangles>)";
+  EXPECT_THAT(errorOf(dir.write("no_p.dae", no_p.text())),
+              HasSubstr(": Collada <triangles> at line 7: no <p> indices"));
+}
+
+// Found by fuzz/mesh_fuzzer (fuzz/regressions/mesh/collada_p_short_and_out_of_range_oom.dae): one
+// index of an 8 KB file dropped and another made out of range; assimp then allocated 18 GB over
+// 68 s in a Release build and failed with std::bad_alloc. Each of the two faults is refused.
+TEST(MeshLimits, ColladaIndicesMustMatchTheCountAndStayInRange) {
+  testing::TempDir dir;
+  ColladaQuad range;
+  range.primitive = R"(<triangles count="2"><input semantic="VERTEX" source="#vtx" offset="0"/>
+      <p>0 1 2 0 2 23</p></triangles>)";
+  EXPECT_THAT(errorOf(dir.write("range.dae", range.text())),
+              HasSubstr("range.dae: Collada <p> at line 8: index 23 at position 5 is out of "
+                        "range: its source has 4 elements"));
+  ColladaQuad shorter;
+  shorter.primitive = R"(<triangles count="2"><input semantic="VERTEX" source="#vtx" offset="0"/>
+      <p>0 1 2 0 2</p></triangles>)";
+  EXPECT_THAT(errorOf(dir.write("short.dae", shorter.text())),
+              HasSubstr("short.dae: Collada <triangles> at line 7: count=\"2\" needs 6 vertices, "
+                        "<p> holds 5"));
+  ColladaQuad stride;
+  stride.primitive = R"(<triangles count="2"><input semantic="VERTEX" source="#vtx" offset="0"/>
+      <input semantic="TEXCOORD" source="#pos" offset="1"/><p>0 1 2 0 2 3 0</p></triangles>)";
+  EXPECT_THAT(errorOf(dir.write("stride.dae", stride.text())),
+              HasSubstr("7 indices, not a multiple of the 2 inputs per vertex"));
+  ColladaQuad vcount;
+  vcount.primitive = R"(<polylist count="2"><input semantic="VERTEX" source="#vtx" offset="0"/>
+      <vcount>4</vcount><p>0 1 2 3</p></polylist>)";
+  EXPECT_THAT(errorOf(dir.write("vcount.dae", vcount.text())),
+              HasSubstr("count=\"2\" but <vcount> has 1 entries"));
+  ColladaQuad negative;
+  negative.primitive = R"(<triangles count="2"><input semantic="VERTEX" source="#vtx" offset="0"/>
+      <p>0 1 2 0 2 -3</p></triangles>)";
+  EXPECT_THAT(errorOf(dir.write("negative.dae", negative.text())),
+              HasSubstr("index 5 is not a non-negative integer"));
+}
+
+// assimp reserves an array's 'count' before reading it, and reads accessors without bounds.
+TEST(MeshLimits, ColladaArraysAndAccessorsMustHoldWhatTheyClaim) {
+  testing::TempDir dir;
+  ColladaQuad array;
+  array.array =
+      R"(<float_array id="pos-array" count="1000000000">0 0 0 1 0 0 1 1 0 0 1 0</float_array>)";
+  EXPECT_THAT(errorOf(dir.write("array.dae", array.text())),
+              HasSubstr("array.dae: Collada <float_array> at line 4: count=\"1000000000\" but it "
+                        "holds 12 values"));
+  ColladaQuad accessor;
+  accessor.accessor = R"(<accessor source="#pos-array" count="5" stride="3">)";
+  EXPECT_THAT(errorOf(dir.write("accessor.dae", accessor.text())),
+              HasSubstr("Collada <accessor> at line 4: count=\"5\" stride=\"3\" offset=\"0\" "
+                        "reads past its array of 12 values"));
+  ColladaQuad dangling;
+  dangling.accessor = R"(<accessor source="#nowhere" count="4" stride="3">)";
+  EXPECT_THAT(errorOf(dir.write("dangling.dae", dangling.text())),
+              HasSubstr("'source' names no element: #nowhere"));
+}
+
+TEST(MeshLimits, MalformedColladaXmlIsRefused) {
+  testing::TempDir dir;
+  std::string text = ColladaQuad().text();
+  text.resize(text.size() / 2);
+  const auto dae = dir.write("cut.dae", text);
+  EXPECT_THAT(errorOf(dae), HasSubstr(dae.string() + ": not well-formed Collada XML (line "));
+  EXPECT_EQ(errorOf(dir.write("other.dae", "<?xml version=\"1.0\"?><mesh/>")),
+            (dir.path() / "other.dae").string() +
+                ": not a Collada document (the root element is not <COLLADA>)");
 }
 
 }  // namespace
