@@ -315,6 +315,17 @@ RobotDescription parseUrdf(const std::string& xml, const std::string& source,
     checkNumbers(*doc.RootElement(), source);
   }
   urdf::ModelInterfaceSharedPtr urdf_model;
+  // urdfdom links each link to its children with shared_ptr: joints that form a cycle (refused
+  // below) would keep those links alive for ever. Emptying the child lists frees every model.
+  struct ReleaseChildLinks {
+    urdf::ModelInterfaceSharedPtr& model;
+    ~ReleaseChildLinks() {
+      if (!model) return;
+      for (auto& entry : model->links_) {
+        if (entry.second) entry.second->child_links.clear();
+      }
+    }
+  } release_child_links{urdf_model};
   {
     std::lock_guard<std::mutex> lock(parserMutex());
     CaptureHandler handler;
