@@ -2,10 +2,9 @@
 # and runs them). Added by the top-level CMakeLists.txt when PLACECOVER_FUZZ is ON, which needs
 # clang and instruments every project target with -fsanitize=fuzzer-no-link plus the sanitizers
 # of PLACECOVER_SANITIZE (default address,undefined; cmake/PlacecoverSanitize.cmake).
-add_library(placecover_fuzz_support STATIC fuzz_support.cpp known_issues.cpp)
+add_library(placecover_fuzz_support STATIC fuzz_support.cpp)
 target_link_libraries(placecover_fuzz_support PUBLIC placecover::geometry placecover::core
-                      PRIVATE yaml-cpp PkgConfig::TINYXML2 nlohmann_json::nlohmann_json
-                              placecover_warnings)
+                      PRIVATE nlohmann_json::nlohmann_json placecover_warnings)
 target_compile_definitions(placecover_fuzz_support PRIVATE
                            PLACECOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -9,7 +9,6 @@
 #include <cstdint>
 
 #include "fuzz_support.hpp"
-#include "known_issues.hpp"
 #include "placecover/geometry/mesh.hpp"
 
 namespace {
@@ -27,11 +26,6 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const unsigned selector = data[0];
-  if (placecover::fuzz::skipKnown() && selector % kExtensions.size() == 2 &&
-      placecover::fuzz::colladaPrimitiveWithoutInputs(
-          std::string_view(reinterpret_cast<const char*>(data) + 1, size - 1))) {
-    return 0;
-  }
   const auto path = placecover::fuzz::scratchDir() /
                     (std::string("mesh") + kExtensions[selector % kExtensions.size()]);
   placecover::fuzz::writeFile(path, placecover::fuzz::bytesOf(data + 1, size - 1));

@@ -13,7 +13,6 @@
 #include <iterator>
 
 #include "fuzz_support.hpp"
-#include "known_issues.hpp"
 #include "placecover/io/report.hpp"
 
 namespace {
@@ -38,7 +37,6 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = placecover::fuzz::bytesOf(data, size);
-  if (placecover::fuzz::skipKnown() && placecover::fuzz::reportHitsKnownIssue(text)) return 0;
   placecover::fuzz::writeFile(g_input, text);
   return placecover::fuzz::runOne(kHarness, [&] {
     placecover::io::ReportOptions options;

@@ -10,7 +10,6 @@
 #include <string_view>
 
 #include "fuzz_support.hpp"
-#include "known_issues.hpp"
 #include "placecover/io/robot_config.hpp"
 #include "robot_support.hpp"
 
@@ -40,10 +39,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string input = placecover::fuzz::bytesOf(data, size);
   const auto [yaml, rest] = splitAt(input, kUrdfMark);
   const auto [urdf, srdf] = splitAt(rest, kSrdfMark);
-  if (placecover::fuzz::skipKnown() &&
-      (placecover::fuzz::yamlLoadAllLoops(yaml) || placecover::fuzz::urdfHasJointCycle(urdf))) {
-    return 0;
-  }
   const auto& dir = placecover::fuzz::scratchDir();
   placecover::fuzz::writeFile(dir / "robot.yaml", yaml);
   placecover::fuzz::writeFile(dir / "robot.urdf", urdf);

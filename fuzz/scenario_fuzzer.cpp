@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "known_issues.hpp"
 #include "placecover/io/scenario.hpp"
 
 namespace {
@@ -52,7 +51,6 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = placecover::fuzz::bytesOf(data, size);
-  if (placecover::fuzz::skipKnown() && placecover::fuzz::yamlLoadAllLoops(text)) return 0;
   return placecover::fuzz::runOne(
       kHarness, [&] { checkScenario(placecover::io::loadScenarioText(text, g_path)); });
 }

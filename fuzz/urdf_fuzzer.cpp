@@ -7,7 +7,6 @@
 #include <cstdint>
 
 #include "fuzz_support.hpp"
-#include "known_issues.hpp"
 #include "placecover/robot/robot_model.hpp"
 #include "placecover/robot/urdf_loader.hpp"
 #include "robot_support.hpp"
@@ -25,7 +24,6 @@ extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string xml = placecover::fuzz::bytesOf(data, size);
-  if (placecover::fuzz::skipKnown() && placecover::fuzz::urdfHasJointCycle(xml)) return 0;
   return placecover::fuzz::runOne(kHarness, [&] {
     placecover::robot::UrdfOptions options;
     options.package_roots = {placecover::fuzz::scratchDir()};

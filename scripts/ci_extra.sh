@@ -8,9 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-30}
 # A fixed libFuzzer seed: every CI run explores the same inputs (longer, random campaigns:
-# scripts/fuzz.sh SECONDS). Fixed findings are fuzzed into as well (no known-issue skips).
+# scripts/fuzz.sh SECONDS).
 export FUZZ_SEED=${FUZZ_SEED:-1}
-export FUZZ_SKIP_KNOWN=${FUZZ_SKIP_KNOWN:-0}
 status=0
 start=$(date +%s)
 scripts/sanitize.sh || status=1

@@ -12,7 +12,6 @@
 #   FUZZ_PARALLEL=N        harnesses run at once (default 1)
 #   FUZZ_SEEDS_ONLY=1      build and set up the corpora, run every seed and regression once
 #   FUZZ_REGRESSIONS=0     skip fuzz/regressions/ (default: run them first; any failure fails)
-#   FUZZ_SKIP_KNOWN=0      also fuzz into reported, still open defects (fuzz/known_issues.hpp)
 #   FUZZ_SEED=N            libFuzzer's -seed (default: random); CI uses a fixed one, so a CI run
 #                          explores the same inputs each time (as far as its time budget goes)
 #   PLACECOVER_CLI=FILE    the placecover CLI that writes the map and solution seeds (default:
@@ -189,7 +188,7 @@ run_one() {
     local f
     for f in "$root"/fuzz/regressions/"$h"/*; do
       local one=0
-      PLACECOVER_FUZZ_SKIP_KNOWN=0 timeout -k 10 120 "$exe" "${common[@]}" -runs=1 "$f" \
+      timeout -k 10 120 "$exe" "${common[@]}" -runs=1 "$f" \
         >"$reg_log.one" 2>&1 || one=$?
       if [[ $one -ne 0 ]]; then
         reg_rc=1
@@ -198,13 +197,11 @@ run_one() {
     done
     rm -f "$reg_log.one"
   fi
-  # Reported, still open defects (fuzz/known_issues.hpp) are skipped while fuzzing; their
-  # reproducers in fuzz/regressions/ (run above, without the skip) keep failing until fixed.
   if [[ ${FUZZ_SEEDS_ONLY:-0} == 1 ]]; then
-    PLACECOVER_FUZZ_SKIP_KNOWN=${FUZZ_SKIP_KNOWN:-1} "${guard[@]}" "$exe" "${common[@]}" -runs=0 \
+    "${guard[@]}" "$exe" "${common[@]}" -runs=0 \
       "$build/corpus/$h" "$seeds/$h" >>"$log" 2>&1 || rc=$?
   else
-    PLACECOVER_FUZZ_SKIP_KNOWN=${FUZZ_SKIP_KNOWN:-1} "${guard[@]}" "$exe" "${common[@]}" \
+    "${guard[@]}" "$exe" "${common[@]}" \
       -max_total_time="$seconds" "$build/corpus/$h" "$seeds/$h" >>"$log" 2>&1 || rc=$?
   fi
   local execs speed result
