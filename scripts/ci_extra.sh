@@ -10,6 +10,8 @@ seconds=${FUZZ_SECONDS:-30}
 # A fixed libFuzzer seed: every CI run explores the same inputs (longer, random campaigns:
 # scripts/fuzz.sh SECONDS).
 export FUZZ_SEED=${FUZZ_SEED:-1}
+# From the seeds only, as on CI's fresh machine (a local run ignores the kept corpus).
+export FUZZ_FRESH_CORPUS=${FUZZ_FRESH_CORPUS:-1}
 status=0
 start=$(date +%s)
 scripts/sanitize.sh || status=1

@@ -12,8 +12,11 @@
 #   FUZZ_PARALLEL=N        harnesses run at once (default 1)
 #   FUZZ_SEEDS_ONLY=1      build and set up the corpora, run every seed and regression once
 #   FUZZ_REGRESSIONS=0     skip fuzz/regressions/ (default: run them first; any failure fails)
-#   FUZZ_SEED=N            libFuzzer's -seed (default: random); CI uses a fixed one, so a CI run
-#                          explores the same inputs each time (as far as its time budget goes)
+#   FUZZ_SEED=N            libFuzzer's -seed (default: random). CI uses a fixed one; a run is
+#                          still not repeatable across machines (libFuzzer reads the seed folders
+#                          in directory order, which differs between file systems)
+#   FUZZ_FRESH_CORPUS=1    start from the seeds only, as CI does, in a temporary corpus (the kept
+#                          corpus in FUZZ_BUILD_DIR/corpus is neither read nor grown)
 #   PLACECOVER_CLI=FILE    the placecover CLI that writes the map and solution seeds (default:
 #                          build/placecover when it runs, else the one built in FUZZ_BUILD_DIR)
 #
@@ -178,6 +181,9 @@ run_one() {
                 -dict="$root/fuzz/dict/${dict[$h]}.dict" -artifact_prefix="$findings/$h-"
                 -print_final_stats=1 -close_fd_mask=1)
   if [[ -n ${FUZZ_SEED:-} ]]; then common+=(-seed="$FUZZ_SEED"); fi
+  local corpus=$build/corpus/$h
+  if [[ ${FUZZ_FRESH_CORPUS:-0} == 1 ]]; then corpus=$PLACECOVER_FUZZ_TMPDIR/corpus-$h; fi
+  mkdir -p "$corpus"
   # A wall-clock cap on top of libFuzzer's own limits: a crash report can hang (the symbolizer
   # forked from a process at its memory limit), and CI must still finish.
   local guard=(timeout -k 30 "$((seconds + 300))")
@@ -199,10 +205,10 @@ run_one() {
   fi
   if [[ ${FUZZ_SEEDS_ONLY:-0} == 1 ]]; then
     "${guard[@]}" "$exe" "${common[@]}" -runs=0 \
-      "$build/corpus/$h" "$seeds/$h" >>"$log" 2>&1 || rc=$?
+      "$corpus" "$seeds/$h" >>"$log" 2>&1 || rc=$?
   else
-    "${guard[@]}" "$exe" "${common[@]}" \
-      -max_total_time="$seconds" "$build/corpus/$h" "$seeds/$h" >>"$log" 2>&1 || rc=$?
+    "${guard[@]}" "$exe" "${common[@]}" -max_total_time="$seconds" "$corpus" "$seeds/$h" \
+      >>"$log" 2>&1 || rc=$?
   fi
   local execs speed result
   execs=$(awk '/^stat::number_of_executed_units:/ {s += $2} END {print s + 0}' "$log")
@@ -211,7 +217,7 @@ run_one() {
   [[ $reg_rc -eq 0 ]] || result="$result; regressions FAIL"
   {
     printf '%-9s %12s execs %8s exec/s %6s corpus  %s\n' "$h" "$execs" "$speed" \
-      "$(find "$build/corpus/$h" -type f | wc -l)" "$result"
+      "$(find "$corpus" -type f | wc -l)" "$result"
     cat "$reg_log"
   } >"$build/logs/fuzz_$h.result"
 }
