@@ -14,6 +14,9 @@
 #include <mutex>
 #include <numbers>
 #include <sstream>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "placecover/core/error.hpp"
 #include "placecover/core/limits.hpp"
@@ -298,6 +301,48 @@ void checkNumbers(const tinyxml2::XMLElement& e, const std::string& source) {
   }
 }
 
+// Joints that form a cycle (a link that is its own ancestor) are refused before urdfdom reads the
+// file: urdfdom links them with shared_ptr and, when it then fails on a later joint, drops a model
+// that keeps itself alive (a leak; found by fuzz/urdf_fuzzer).
+void checkJointTree(const tinyxml2::XMLElement& robot, const std::string& source) {
+  std::map<std::string, std::vector<std::string>, std::less<>> children;
+  for (const auto* j = robot.FirstChildElement("joint"); j != nullptr;
+       j = j->NextSiblingElement("joint")) {
+    const auto* parent = j->FirstChildElement("parent");
+    const auto* child = j->FirstChildElement("child");
+    const char* p = parent != nullptr ? parent->Attribute("link") : nullptr;
+    const char* c = child != nullptr ? child->Attribute("link") : nullptr;
+    if (p != nullptr && c != nullptr) children[p].emplace_back(c);
+  }
+  // Depth-first search with three colours, iterative (a chain may be as long as the file).
+  enum class Mark { kOpen, kDone };
+  std::map<std::string_view, Mark> mark;
+  for (const auto& [start, unused] : children) {
+    if (mark.count(start) != 0) continue;
+    std::vector<std::pair<std::string_view, std::size_t>> stack{{start, 0}};
+    mark[start] = Mark::kOpen;
+    while (!stack.empty()) {
+      auto& [link, next] = stack.back();
+      const auto it = children.find(link);
+      if (it == children.end() || next >= it->second.size()) {
+        mark[link] = Mark::kDone;
+        stack.pop_back();
+        continue;
+      }
+      const std::string_view child = it->second[next++];
+      const auto m = mark.find(child);
+      if (m == mark.end()) {
+        mark[child] = Mark::kOpen;
+        stack.emplace_back(child, 0);
+      } else if (m->second == Mark::kOpen) {
+        throw ParseError(source,
+                         limits::printable("the joints form a cycle through link '" +
+                                           std::string(child) + "' (a URDF must be a tree)"));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 RobotDescription parseUrdf(const std::string& xml, const std::string& source,
@@ -313,6 +358,7 @@ RobotDescription parseUrdf(const std::string& xml, const std::string& source,
     }
     collectDegreeOrigins(*doc.RootElement(), degree_origins);
     checkNumbers(*doc.RootElement(), source);
+    checkJointTree(*doc.RootElement(), source);
   }
   urdf::ModelInterfaceSharedPtr urdf_model;
   // urdfdom links each link to its children with shared_ptr: joints that form a cycle (refused

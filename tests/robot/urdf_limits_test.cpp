@@ -169,5 +169,26 @@ TEST(UrdfLimits, JointCycleIsRefused) {
   EXPECT_THAT(errorOf(xml), HasSubstr("the joints form a cycle through link"));
 }
 
+// Found by fuzz/urdf_fuzzer: a cycle followed by a joint urdfdom rejects; urdfdom then dropped a
+// model that kept itself alive (a leak, and the error named the later joint). The cycle is now
+// refused before urdfdom reads the file.
+TEST(UrdfLimits, JointCycleIsRefusedBeforeUrdfdomReadsTheFile) {
+  const std::string xml =
+      "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>"
+      "<joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>"
+      "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"b\"/></joint>"
+      "<joint name=\"j3\" type=\"fixed\"><parent link=\"b\"/><child link=\"nowhere\"/></joint>"
+      "</robot>";
+  EXPECT_THAT(errorOf(xml), HasSubstr("the joints form a cycle through link 'b' (a URDF must be "
+                                      "a tree)"));
+  const std::string longer =
+      "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>"
+      "<joint name=\"j1\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>"
+      "<joint name=\"j2\" type=\"fixed\"><parent link=\"b\"/><child link=\"c\"/></joint>"
+      "<joint name=\"j3\" type=\"fixed\"><parent link=\"c\"/><child link=\"b\"/></joint>"
+      "</robot>";
+  EXPECT_THAT(errorOf(longer), HasSubstr("the joints form a cycle through link 'b'"));
+}
+
 }  // namespace
 }  // namespace placecover::robot
