@@ -20,7 +20,8 @@ using tinyxml2::XMLElement;
 
 class ColladaChecker {
  public:
-  ColladaChecker(const tinyxml2::XMLDocument& doc, std::string file) : file_(std::move(file)) {
+  ColladaChecker(const tinyxml2::XMLDocument& doc, std::string file, std::uint64_t bytes)
+      : file_(std::move(file)), bytes_(bytes) {
     index(doc.RootElement());
   }
 
@@ -62,6 +63,12 @@ class ColladaChecker {
     if (text == nullptr) fail(e, std::string("no '") + attribute + "' attribute");
     const auto value = number(text);
     if (!value) fail(e, std::string("'") + attribute + "' is not a non-negative integer");
+    // Each counted item takes at least one byte of the file: more is a corrupt header (and
+    // products such as 3 x count could wrap).
+    if (*value > bytes_) {
+      fail(e, std::string("'") + attribute + "' of " + text + " is more than the file's " +
+                  std::to_string(bytes_) + " bytes can hold");
+    }
     return *value;
   }
 
@@ -72,21 +79,26 @@ class ColladaChecker {
     return v;
   }
 
-  /// The whitespace-separated tokens of @p e's text (none for an empty element).
-  static std::vector<std::string_view> tokens(const XMLElement& e) {
-    std::vector<std::string_view> out;
+  /// Calls @p f(token, position) for each whitespace-separated token of @p e's text; returns how
+  /// many there are (no copy of the text: a <p> list may hold most of a large file).
+  template <class F>
+  static std::uint64_t forEachToken(const XMLElement& e, F&& f) {
     const char* text = e.GetText();
-    if (text == nullptr) return out;
+    if (text == nullptr) return 0;
     const std::string_view s(text);
+    std::uint64_t n = 0;
     std::size_t i = 0;
     while (i < s.size()) {
       while (i < s.size() && isSpace(s[i])) ++i;
       std::size_t j = i;
       while (j < s.size() && !isSpace(s[j])) ++j;
-      if (j > i) out.push_back(s.substr(i, j - i));
+      if (j > i) f(s.substr(i, j - i), n++);
       i = j;
     }
-    return out;
+    return n;
+  }
+  static std::uint64_t tokenCount(const XMLElement& e) {
+    return forEachToken(e, [](std::string_view, std::uint64_t) {});
   }
 
   static bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
@@ -94,7 +106,7 @@ class ColladaChecker {
   /// Arrays hold exactly 'count' values (assimp reserves 'count' before it reads them).
   void checkArray(const XMLElement& e) const {
     const std::uint64_t n = count(e, "count");
-    const std::size_t got = tokens(e).size();
+    const std::uint64_t got = tokenCount(e);
     if (got != n) {
       fail(e,
            "count=\"" + std::to_string(n) + "\" but it holds " + std::to_string(got) + " values");
@@ -183,13 +195,13 @@ class ColladaChecker {
     if (lists.empty() && n > 0) fail(e, "no <p> indices (assimp cannot read such a primitive)");
     std::uint64_t total = 0;
     for (const XMLElement* p : lists) {
-      const auto values = tokens(*p);
-      if (values.size() % stride != 0) {
-        fail(*p, std::to_string(values.size()) + " indices, not a multiple of the " +
+      const std::uint64_t size = tokenCount(*p);
+      if (size % stride != 0) {
+        fail(*p, std::to_string(size) + " indices, not a multiple of the " +
                      std::to_string(stride) + " inputs per vertex");
       }
-      for (std::size_t k = 0; k < values.size(); ++k) {
-        const auto v = number(values[k]);
+      forEachToken(*p, [&](std::string_view token, std::uint64_t k) {
+        const auto v = number(token);
         if (!v) fail(*p, "index " + std::to_string(k) + " is not a non-negative integer");
         for (const Input& in : inputs) {
           if (k % stride == in.offset && in.limit && *v >= *in.limit) {
@@ -198,24 +210,24 @@ class ColladaChecker {
                          " elements");
           }
         }
-      }
-      total += values.size() / stride;
+      });
+      total += size / stride;
     }
     std::optional<std::uint64_t> expected;
     if (name == "triangles") expected = 3 * n;
     if (name == "lines") expected = 2 * n;
     if (name == "polylist") {
       const XMLElement* vcount = e.FirstChildElement("vcount");
-      const auto counts = vcount != nullptr ? tokens(*vcount) : std::vector<std::string_view>();
-      if (counts.size() != n) {
-        fail(e, "count=\"" + std::to_string(n) + "\" but <vcount> has " +
-                    std::to_string(counts.size()) + " entries");
-      }
       std::uint64_t sum = 0;
-      for (const auto c : counts) {
-        const auto v = number(c);
-        if (!v || *v > (std::uint64_t{1} << 32)) fail(*vcount, "a count is not a vertex count");
-        sum += *v;
+      const std::uint64_t entries =
+          vcount == nullptr ? 0 : forEachToken(*vcount, [&](std::string_view c, std::uint64_t) {
+            const auto v = number(c);
+            if (!v || *v > (std::uint64_t{1} << 32)) fail(*vcount, "a count is not a vertex count");
+            sum += *v;
+          });
+      if (entries != n) {
+        fail(e, "count=\"" + std::to_string(n) + "\" but <vcount> has " + std::to_string(entries) +
+                    " entries");
       }
       expected = sum;
     }
@@ -230,6 +242,7 @@ class ColladaChecker {
   }
 
   std::string file_;
+  std::uint64_t bytes_;
   std::map<std::string, const XMLElement*, std::less<>> ids_;
 };
 
@@ -244,7 +257,7 @@ void checkCollada(const std::string& xml, const std::string& file) {
   if (doc.RootElement() == nullptr || std::string_view(doc.RootElement()->Name()) != "COLLADA") {
     throw ParseError(file, "not a Collada document (the root element is not <COLLADA>)");
   }
-  ColladaChecker checker(doc, file);
+  ColladaChecker checker(doc, file, xml.size());
   checker.checkAll(doc.RootElement());
 }
 

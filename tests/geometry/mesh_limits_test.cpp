@@ -172,11 +172,22 @@ TEST(MeshLimits, ColladaIndicesMustMatchTheCountAndStayInRange) {
 TEST(MeshLimits, ColladaArraysAndAccessorsMustHoldWhatTheyClaim) {
   testing::TempDir dir;
   ColladaQuad array;
-  array.array =
-      R"(<float_array id="pos-array" count="1000000000">0 0 0 1 0 0 1 1 0 0 1 0</float_array>)";
+  array.array = R"(<float_array id="pos-array" count="13">0 0 0 1 0 0 1 1 0 0 1 0</float_array>)";
   EXPECT_THAT(errorOf(dir.write("array.dae", array.text())),
-              HasSubstr("array.dae: Collada <float_array> at line 4: count=\"1000000000\" but it "
-                        "holds 12 values"));
+              HasSubstr("array.dae: Collada <float_array> at line 4: count=\"13\" but it holds "
+                        "12 values"));
+  ColladaQuad huge;
+  huge.array =
+      R"(<float_array id="pos-array" count="1000000000">0 0 0 1 0 0 1 1 0 0 1 0</float_array>)";
+  EXPECT_THAT(errorOf(dir.write("huge.dae", huge.text())),
+              HasSubstr("huge.dae: Collada <float_array> at line 4: 'count' of 1000000000 is "
+                        "more than the file's "));
+  ColladaQuad wraps;  // 3 x 6148914691236517206 wraps to 2 in 64 bits
+  wraps.primitive =
+      R"(<triangles count="6148914691236517206"><input semantic="VERTEX" source="#vtx" offset="0"/>
+      <p>0 1</p></triangles>)";
+  EXPECT_THAT(errorOf(dir.write("wraps.dae", wraps.text())),
+              HasSubstr("'count' of 6148914691236517206 is more than the file's"));
   ColladaQuad accessor;
   accessor.accessor = R"(<accessor source="#pos-array" count="5" stride="3">)";
   EXPECT_THAT(errorOf(dir.write("accessor.dae", accessor.text())),
