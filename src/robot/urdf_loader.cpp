@@ -214,7 +214,7 @@ void warnDegreeOrigins(const std::vector<std::string>& found, const std::string&
 }
 
 // The numeric attributes urdfdom reads (and the robot model uses): tag, attribute.
-constexpr std::array<std::pair<const char*, const char*>, 26> kNumericAttributes{{
+constexpr std::array<std::pair<const char*, const char*>, 30> kNumericAttributes{{
     {"origin", "xyz"},
     {"origin", "rpy"},
     {"axis", "xyz"},
@@ -241,9 +241,13 @@ constexpr std::array<std::pair<const char*, const char*>, 26> kNumericAttributes
     {"safety_controller", "soft_lower_limit"},
     {"safety_controller", "soft_upper_limit"},
     {"safety_controller", "k_velocity"},
+    {"safety_controller", "k_position"},
+    {"calibration", "rising"},
+    {"calibration", "falling"},
+    {"color", "rgba"},
 }};
 
-// One number of an attribute: false when it is not a number at all (urdfdom reports that).
+// One number of an attribute: false when it is not a number at all.
 bool parseNumber(std::string_view token, double& v) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);
   const auto r = std::from_chars(token.data(), token.data() + token.size(), v);
@@ -281,9 +285,12 @@ void checkNumbers(const tinyxml2::XMLElement& e, const std::string& source) {
       std::istringstream in(text);
       std::string token;
       while (in >> token) {
+        // A token that is not a number is refused here too: urdfdom 3.0 logs the text of its own
+        // parse error as a printf format, so a '%n' in such a value crashed it (fuzz_urdf).
         double v = 0.0;
-        if (!parseNumber(token, v)) break;
-        std::string why = std::isfinite(v) ? rangeError(tag, attr, v) : "expected a finite number";
+        std::string why = !parseNumber(token, v) ? "'" + token + "' is not a number"
+                          : std::isfinite(v)     ? rangeError(tag, attr, v)
+                                                 : "expected a finite number";
         if (why.empty()) continue;
         std::string what = originOwner(*c);
         what += " <";

@@ -79,6 +79,23 @@ TEST(UrdfLimits, NonFiniteMassIsRefused) {
   EXPECT_THAT(errorOf(urdf(v)), HasSubstr("<mass value=\"-1\">: must be >= 0"));
 }
 
+// Found by fuzz/urdf_fuzzer: urdfdom 3.0 logs its parse error for a value that is not a number
+// with the value inside the printf format, so "%n" in a box size wrote through a null pointer
+// (SIGSEGV in vfprintf). Such values are refused before urdfdom reads the file.
+TEST(UrdfLimits, ValuesThatAreNotNumbersAreRefusedBeforeUrdfdom) {
+  Values v;
+  v.box = "1 %n%n%n 1";
+  EXPECT_EQ(errorOf(urdf(v)),
+            "two.urdf: link 'base' <collision> <geometry> <box size=\"1 %n%n%n "
+            "1\">: '%n%n%n' is not a number");
+  v = {};
+  v.mass = "heavy";
+  EXPECT_THAT(errorOf(urdf(v)), HasSubstr("<mass value=\"heavy\">: 'heavy' is not a number"));
+  v = {};
+  v.origin = "0 0x10 0";
+  EXPECT_THAT(errorOf(urdf(v)), HasSubstr("'0x10' is not a number"));
+}
+
 TEST(UrdfLimits, NonFiniteInertialOriginIsRefused) {
   Values v;
   v.origin = "0 nan 0";
