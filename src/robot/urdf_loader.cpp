@@ -321,7 +321,8 @@ void checkJointTree(const tinyxml2::XMLElement& robot, const std::string& source
     const char* c = child != nullptr ? child->Attribute("link") : nullptr;
     if (p != nullptr && c != nullptr) children[p].emplace_back(c);
   }
-  // Depth-first search with three colours, iterative (a chain may be as long as the file).
+  // Iterative depth-first search (a chain may be as long as the file): a link still open on the
+  // path is reached again only through a cycle.
   enum class Mark { kOpen, kDone };
   std::map<std::string_view, Mark> mark;
   for (const auto& [start, unused] : children) {
@@ -368,17 +369,6 @@ RobotDescription parseUrdf(const std::string& xml, const std::string& source,
     checkJointTree(*doc.RootElement(), source);
   }
   urdf::ModelInterfaceSharedPtr urdf_model;
-  // urdfdom links each link to its children with shared_ptr: joints that form a cycle (refused
-  // below) would keep those links alive for ever. Emptying the child lists frees every model.
-  struct ReleaseChildLinks {
-    urdf::ModelInterfaceSharedPtr& model;
-    ~ReleaseChildLinks() {
-      if (!model) return;
-      for (auto& entry : model->links_) {
-        if (entry.second) entry.second->child_links.clear();
-      }
-    }
-  } release_child_links{urdf_model};
   {
     std::lock_guard<std::mutex> lock(parserMutex());
     CaptureHandler handler;
