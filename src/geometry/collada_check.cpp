@@ -2,12 +2,16 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "placecover/core/error.hpp"
@@ -17,6 +21,8 @@ namespace placecover::geometry::detail {
 namespace {
 
 using tinyxml2::XMLElement;
+
+constexpr std::uint64_t kUnbounded = std::numeric_limits<std::uint64_t>::max();
 
 class ColladaChecker {
  public:
@@ -164,25 +170,22 @@ class ColladaChecker {
     return count(*accessor, "count");
   }
 
-  struct Input {
-    std::uint64_t offset;
-    std::optional<std::uint64_t> limit;  // indices must stay below it
-  };
-
   /// Inputs, <p> lists and counts of one primitive agree, and every index is in range: assimp
   /// 5.2 aborts, or allocates gigabytes, on primitives that break this.
   void checkPrimitive(const XMLElement& e) const {
     const std::string_view name = e.Name();
-    std::vector<Input> inputs;
-    std::uint64_t stride = 0;
+    // limit[o]: indices at offset o of each vertex stay below it (the smallest source there).
+    std::vector<std::uint64_t> limit;
     for (const XMLElement* in = e.FirstChildElement("input"); in != nullptr;
          in = in->NextSiblingElement("input")) {
       const std::uint64_t offset = count(*in, "offset");
       if (offset >= 1024) fail(*in, "offset " + std::to_string(offset) + " is implausible");
-      inputs.push_back({offset, addressable(*in, resolve(*in, "source"))});
-      stride = std::max(stride, offset + 1);
+      if (offset >= limit.size()) limit.resize(offset + 1, kUnbounded);
+      const auto n = addressable(*in, resolve(*in, "source"));
+      if (n) limit[offset] = std::min(limit[offset], *n);
     }
-    if (inputs.empty()) fail(e, "no <input> (assimp cannot read such a primitive)");
+    if (limit.empty()) fail(e, "no <input> (assimp cannot read such a primitive)");
+    const std::uint64_t stride = limit.size();
     const std::uint64_t n = count(e, "count");
     std::vector<const XMLElement*> lists;
     for (const XMLElement* p = e.FirstChildElement(); p != nullptr; p = p->NextSiblingElement()) {
@@ -203,12 +206,9 @@ class ColladaChecker {
       forEachToken(*p, [&](std::string_view token, std::uint64_t k) {
         const auto v = number(token);
         if (!v) fail(*p, "index " + std::to_string(k) + " is not a non-negative integer");
-        for (const Input& in : inputs) {
-          if (k % stride == in.offset && in.limit && *v >= *in.limit) {
-            fail(*p, "index " + std::to_string(*v) + " at position " + std::to_string(k) +
-                         " is out of range: its source has " + std::to_string(*in.limit) +
-                         " elements");
-          }
+        if (const std::uint64_t bound = limit[k % stride]; *v >= bound) {
+          fail(*p, "index " + std::to_string(*v) + " at position " + std::to_string(k) +
+                       " is out of range: its source has " + std::to_string(bound) + " elements");
         }
       });
       total += size / stride;
