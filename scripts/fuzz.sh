@@ -12,6 +12,8 @@
 #   FUZZ_PARALLEL=N        harnesses run at once (default 1)
 #   FUZZ_SEEDS_ONLY=1      build and set up the corpora, run every seed and regression once
 #   FUZZ_REGRESSIONS=0     skip fuzz/regressions/ (default: run them first; any failure fails)
+#   FUZZ_RUNS=N            stop a harness after N executions too (libFuzzer's -runs; whichever
+#                          of SECONDS and N comes first)
 #   FUZZ_SEED=N            libFuzzer's -seed (default: random). CI uses a fixed one; a run is
 #                          still not repeatable across machines (libFuzzer reads the seed folders
 #                          in directory order, which differs between file systems)
@@ -207,7 +209,9 @@ run_one() {
     "${guard[@]}" "$exe" "${common[@]}" -runs=0 \
       "$corpus" "$seeds/$h" >>"$log" 2>&1 || rc=$?
   else
-    "${guard[@]}" "$exe" "${common[@]}" -max_total_time="$seconds" "$corpus" "$seeds/$h" \
+    local limits=(-max_total_time="$seconds")
+    if [[ -n ${FUZZ_RUNS:-} ]]; then limits+=(-runs="$FUZZ_RUNS"); fi
+    "${guard[@]}" "$exe" "${common[@]}" "${limits[@]}" "$corpus" "$seeds/$h" \
       >>"$log" 2>&1 || rc=$?
   fi
   local execs speed result
