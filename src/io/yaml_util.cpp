@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "placecover/core/error.hpp"
@@ -19,83 +20,149 @@ namespace {
 
 std::string lineOf(const YAML::Node& n) { return std::to_string(n.Mark().line + 1); }
 
-// Every mapping key a plain scalar and given once, at most limits::kMaxYamlNodes nodes (aliases
-// counted at every use). Iterative (the depth is whatever yaml-cpp accepted); only collections
-// are queued.
+// Every mapping key a plain scalar and given once. Iterative, one frame per open collection (the
+// depth is whatever yaml-cpp accepted): memory grows with the depth, not with the node count, and
+// a key path is spelt out only for a message. Runs after checkDocuments, which bounded the
+// expanded node count and refused cycles (recursive aliases), so the walk ends.
 void checkTree(const YAML::Node& root, const std::string& file) {
-  std::vector<std::pair<YAML::Node, std::string>> todo{{root, ""}};
-  std::uint64_t visited = 1;
-  const auto count = [&](std::size_t n) {
-    visited += n;
-    if (visited > limits::kMaxYamlNodes) {
-      throw ParseError(file, "more than " + std::to_string(limits::kMaxYamlNodes) +
-                                 " YAML nodes (aliases count at every use; docs/limits.md)");
-    }
+  struct Frame {
+    YAML::Node node;
+    YAML::const_iterator it;
+    std::string label;                         // ".key" or "[i]" ("" for the root)
+    std::size_t index = 0;                     // sequences: the next child's index
+    std::map<std::string, std::string> lines;  // mappings: key -> line of its first use
   };
-  const auto queue = [&](const YAML::Node& n, const std::string& path) {
-    if (n.IsMap() || n.IsSequence()) todo.emplace_back(n, path);
+  std::vector<Frame> open;
+  const auto path = [&](const std::string& last) {
+    std::string p;
+    for (const auto& f : open) p += f.label;
+    p += last;
+    return p.empty() || p.front() != '.' ? p : p.substr(1);
   };
-  while (!todo.empty()) {
-    const auto [node, path] = std::move(todo.back());
-    todo.pop_back();
-    if (node.IsSequence()) {
-      count(node.size());
-      std::size_t i = 0;
-      for (const auto& child : node) queue(child, path + "[" + std::to_string(i++) + "]");
+  const auto enter = [&](const YAML::Node& n, std::string label) {
+    if (n.IsMap() || n.IsSequence()) open.push_back({n, n.begin(), std::move(label), 0, {}});
+  };
+  enter(root, "");
+  while (!open.empty()) {
+    Frame& f = open.back();
+    if (f.it == f.node.end()) {
+      open.pop_back();
       continue;
     }
-    count(2 * node.size());
-    std::map<std::string, std::string> lines;  // key -> line of its first use
-    for (const auto& kv : node) {
-      if (!kv.first.IsScalar()) {
-        throw ParseError(
-            file, limits::printable((path.empty() ? "" : "key '" + path + "': ") + "line " +
-                                    lineOf(kv.first) +
-                                    ": a complex key (a list, mapping or null) is not allowed; "
-                                    "keys must be plain names"));
-      }
-      const std::string& key = kv.first.Scalar();
-      std::string child = path;
-      if (!child.empty()) child += '.';
-      child += key;
-      const auto [it, fresh] = lines.emplace(key, lineOf(kv.first));
-      if (!fresh) {
-        throw ParseError(file, limits::printable("key '" + child + "' is given twice (lines " +
-                                                 it->second + " and " + lineOf(kv.first) + ")"));
-      }
-      queue(kv.second, child);
+    const auto kv = *f.it;
+    ++f.it;
+    if (f.node.IsSequence()) {
+      enter(kv, "[" + std::to_string(f.index++) + "]");  // f is invalid from here on
+      continue;
     }
+    if (!kv.first.IsScalar()) {
+      const std::string where = path("");
+      throw ParseError(
+          file, limits::printable((where.empty() ? "" : "key '" + where + "': ") + "line " +
+                                  lineOf(kv.first) +
+                                  ": a complex key (a list, mapping or null) is not allowed; "
+                                  "keys must be plain names"));
+    }
+    const std::string& key = kv.first.Scalar();
+    const auto [it, fresh] = f.lines.emplace(key, lineOf(kv.first));
+    if (!fresh) {
+      throw ParseError(file,
+                       limits::printable("key '" + path("." + key) + "' is given twice (lines " +
+                                         it->second + " and " + lineOf(kv.first) + ")"));
+    }
+    enter(kv.second, "." + key);  // f is invalid from here on
   }
 }
 
-// Records whether a document holds anything and where its first node is.
+// Records whether a document holds anything and where its first node is; counts its nodes with
+// every alias expanded (an alias adds its anchor's count, saturating above the limit) and notes
+// the first alias inside the collection it names, which yaml-cpp would turn into a cycle.
 class DocumentScan : public YAML::EventHandler {
  public:
   bool content = false;
   YAML::Mark start;
-  void OnDocumentStart(const YAML::Mark& /*mark*/) override { content = false; }
+  std::uint64_t nodes = 0;              // of this document, at most limits::kMaxYamlNodes + 1
+  std::optional<YAML::Mark> recursion;  // the first recursive alias
+
+  void OnDocumentStart(const YAML::Mark& /*mark*/) override {
+    content = false;
+    nodes = 0;
+    recursion.reset();
+    open_.clear();
+    count_.clear();
+    is_open_.clear();
+  }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
-  void OnAlias(const YAML::Mark& mark, YAML::anchor_t /*anchor*/) override { node(mark); }
-  void OnScalar(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    node(mark);
+    if (anchor < is_open_.size() && is_open_[anchor]) {
+      if (!recursion) recursion = mark;
+      return;
+    }
+    add(anchor < count_.size() ? count_[anchor] : 1);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor,
                 const std::string& /*value*/) override {
-    node(mark);
+    leaf(mark, anchor);
   }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string& /*tag*/,
-                       YAML::anchor_t /*anchor*/, YAML::EmitterStyle::value /*style*/) override {
-    node(mark);
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value /*style*/) override {
+    begin(mark, anchor);
   }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+  void OnSequenceEnd() override { end(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string& /*tag*/, YAML::anchor_t anchor,
                   YAML::EmitterStyle::value /*style*/) override {
-    node(mark);
+    begin(mark, anchor);
   }
-  void OnMapEnd() override {}
+  void OnMapEnd() override { end(); }
 
  private:
+  struct Open {
+    YAML::anchor_t anchor;
+    std::uint64_t nodes;
+  };
+  std::vector<Open> open_;            // the collections not ended yet, outermost first
+  std::vector<std::uint64_t> count_;  // anchor -> nodes of the node it names
+  std::vector<bool> is_open_;         // anchor -> its collection has not ended yet
+
   void node(const YAML::Mark& mark) {
     if (!content) start = mark;
     content = true;
+  }
+  static std::uint64_t sum(std::uint64_t a, std::uint64_t b) {
+    constexpr std::uint64_t kCap = limits::kMaxYamlNodes + 1;
+    return std::min(std::min(a, kCap) + std::min(b, kCap), kCap);
+  }
+  void add(std::uint64_t n) {
+    std::uint64_t& to = open_.empty() ? nodes : open_.back().nodes;
+    to = sum(to, n);
+  }
+  void name(YAML::anchor_t anchor, std::uint64_t n, bool still_open) {
+    if (anchor == YAML::NullAnchor) return;
+    if (anchor >= count_.size()) {
+      count_.resize(anchor + 1, 1);
+      is_open_.resize(anchor + 1, false);
+    }
+    count_[anchor] = n;
+    is_open_[anchor] = still_open;
+  }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    node(mark);
+    name(anchor, 1, false);
+    add(1);
+  }
+  void begin(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    node(mark);
+    name(anchor, 1, true);
+    open_.push_back({anchor, 1});
+  }
+  void end() {
+    if (open_.empty()) return;
+    const Open done = open_.back();
+    open_.pop_back();
+    name(done.anchor, done.nodes, false);
+    add(done.nodes);
   }
 };
 
@@ -111,6 +178,14 @@ void checkDocuments(const std::string& text, const std::string& file) {
   int second_line = -1;
   while (parser.HandleNextDocument(scan)) {
     ++documents;
+    if (scan.recursion) {
+      throw ParseError(file, "line " + std::to_string(scan.recursion->line + 1) +
+                                 ": an alias inside the collection it names (a recursive alias)");
+    }
+    if (scan.nodes > limits::kMaxYamlNodes) {
+      throw ParseError(file, "more than " + std::to_string(limits::kMaxYamlNodes) +
+                                 " YAML nodes (aliases count at every use; docs/limits.md)");
+    }
     if (documents > 1 && scan.content && second_line < 0) second_line = scan.start.line + 1;
     if (documents > kMaxDocuments) {
       throw ParseError(file, "malformed YAML: more than " + std::to_string(kMaxDocuments) +

@@ -80,6 +80,9 @@ robot locked >/dev/null
 echo "locked_joints: {? [a, b] : 1}" >>"$tmp/locked.yaml"
 expect 2 "$tmp/locked.yaml: key 'locked_joints': line 5: a complex key" -- \
   "$bin" robot check "$tmp/locked.yaml"
+# Found by fuzz_scenario: a recursive alias took 23 GB before the OOM killer ended the plan.
+expect 2 "key.yaml: line 4: an alias inside the collection it names (a recursive alias)" -- \
+  "$plan" "$(scenario key.yaml "$(printf 'task: &t\n  extra: [*t]')")"
 expect 2 "/tmp: not a regular file (a directory)" -- "$bin" reachmap info /tmp
 expect 2 "key 'algorithm.target_points': must be in [1, 1000000] (docs/limits.md), got 2147483647" -- \
   "$plan" "$(scenario tp.yaml "algorithm: {target_points: 2147483647}")"

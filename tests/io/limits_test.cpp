@@ -162,15 +162,69 @@ TEST(YamlLimits, BinaryBytesAreEscapedInMessages) {
   EXPECT_EQ(limits::printable("a\tb\nc\x7f"), "a\\x09b\\x0Ac\\x7F");
 }
 
-TEST(YamlLimits, AliasExpansionIsBounded) {
-  std::string text = "a0: &a0 [1, 1, 1, 1, 1, 1, 1, 1]\n";
-  for (int i = 1; i < 10; ++i) {
+namespace {
+
+// "a0: &a0 [1, 1, ...]" and @p levels - 1 lists of @p width aliases of the list before.
+std::string aliasBomb(int levels, int width) {
+  std::string text = "a0: &a0 [1";
+  for (int k = 1; k < width; ++k) text += ", 1";
+  text += "]\n";
+  for (int i = 1; i < levels; ++i) {
     const std::string p = "*a" + std::to_string(i - 1);
-    text += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + p + ", " + p + ", " + p +
-            ", " + p + ", " + p + ", " + p + ", " + p + ", " + p + "]\n";
+    text.append("a")
+        .append(std::to_string(i))
+        .append(": &a")
+        .append(std::to_string(i))
+        .append(" [");
+    for (int k = 0; k < width; ++k) text.append(k == 0 ? "" : ", ").append(p);
+    text += "]\n";
   }
+  return text;
+}
+
+}  // namespace
+
+TEST(YamlLimits, AliasExpansionIsBounded) {
+  const std::string text = aliasBomb(10, 8);
   EXPECT_THAT(errorOf([&] { YamlNode::loadText(text, "f.yaml"); }),
               HasSubstr("f.yaml: more than 16777216 YAML nodes"));
+}
+
+// Found by fuzz/scenario_fuzzer: an alias inside the collection its anchor names made yaml-cpp
+// build a cycle, and the key check walked it with an ever longer key path (23 GB, then the OOM
+// killer, for a 104-byte scenario).
+TEST(YamlLimits, RecursiveAliasesAreRefused) {
+  EXPECT_EQ(errorOf([] { YamlNode::loadText("a: &s {b: *s}\n", "f.yaml"); }),
+            "f.yaml: line 1: an alias inside the collection it names (a recursive alias)");
+  EXPECT_EQ(errorOf([] { YamlNode::loadText("a: &s [1, [2, *s]]\n", "f.yaml"); }),
+            "f.yaml: line 1: an alias inside the collection it names (a recursive alias)");
+  EXPECT_EQ(errorOf([] { YamlNode::loadText("a: &s\n  b: 1\n  c:\n    d: *s\n", "f.yaml"); }),
+            "f.yaml: line 4: an alias inside the collection it names (a recursive alias)");
+  // The fuzzer's input, as the scenario reader gets it.
+  EXPECT_THAT(errorOf([] {
+                YamlNode::loadText("tale: {sizze: &s  {nam,b :e rec: {size: *s}, x: *s}, x,ts/}\n",
+                                   "s.yaml");
+              }),
+              HasSubstr("recursive alias"));
+  // An alias after its anchor's collection has ended is an ordinary one, also when the name is
+  // given again later; an anchor names the latest node given it, so in "c: &s [*s]" the alias is
+  // the list itself (YAML's rule, and yaml-cpp's).
+  EXPECT_EQ(errorOf([] { YamlNode::loadText("a: &s {b: 1}\nc: {d: *s}\n", "f.yaml"); }),
+            "(no error)");
+  EXPECT_EQ(errorOf([] {
+              YamlNode::loadText("a: &s {b: 1}\nc: &t [*s]\nd: &s [1]\ne: [*s, *t]\n", "f.yaml");
+            }),
+            "(no error)");
+  EXPECT_EQ(errorOf([] { YamlNode::loadText("a: &s {b: 1}\nc: &s [*s]\n", "f.yaml"); }),
+            "f.yaml: line 2: an alias inside the collection it names (a recursive alias)");
+}
+
+// The node count is taken from the parser's events (an alias counts as its anchor's nodes), so a
+// bomb far past 2^64 expanded nodes is refused at once and the count does not wrap.
+TEST(YamlLimits, AliasCountSaturates) {
+  const std::string text = aliasBomb(40, 10);
+  EXPECT_EQ(errorOf([&] { YamlNode::loadText(text, "f.yaml"); }),
+            "f.yaml: more than 16777216 YAML nodes (aliases count at every use; docs/limits.md)");
 }
 
 // ---- scenario caps (exit 3 / hangs before)
