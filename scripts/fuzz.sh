@@ -16,7 +16,9 @@
 #                          of SECONDS and N comes first)
 #   FUZZ_SEED=N            libFuzzer's -seed (default: random). CI uses a fixed one; a run is
 #                          still not repeatable across machines (libFuzzer reads the seed folders
-#                          in directory order, which differs between file systems)
+#                          in directory order, which differs between file systems), nor quite
+#                          between processes (with address-space randomisation the coverage of one
+#                          input differs by a few edges from one process to the next)
 #   FUZZ_FRESH_CORPUS=1    start from the seeds only, as CI does, in a temporary corpus (the kept
 #                          corpus in FUZZ_BUILD_DIR/corpus is neither read nor grown)
 #   PLACECOVER_CLI=FILE    the placecover CLI that writes the map and solution seeds (default:
