@@ -1,14 +1,8 @@
 #!/usr/bin/env bash
 # Command-line contract: exit codes, one-line errors naming the file, no output on failure.
 # Usage: cli_test.sh PLACECOVER_BINARY SOURCE_DIR
-set -u
-bin=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-export PLACECOVER_CACHE_DIR="$tmp/cache"
-passed=0
-failed=0
+# shellcheck source-path=SCRIPTDIR source=common.sh
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 
 # expect CODE PATTERN -- command...: exit code and a one-line stderr matching PATTERN.
 expect() {
@@ -20,10 +14,9 @@ expect() {
   lines=$(grep -c . "$tmp/err")
   if [ "$rc" -eq "$code" ] && { [ -z "$pattern" ] || grep -q -- "$pattern" "$tmp/err"; } &&
     [ "$lines" -le 1 ]; then
-    passed=$((passed + 1))
+    pass
   else
-    failed=$((failed + 1))
-    echo "FAIL: $* -> rc $rc (want $code), stderr: $(cat "$tmp/err")"
+    fail "$* -> rc $rc (want $code), stderr: $(cat "$tmp/err")"
   fi
 }
 
@@ -32,10 +25,9 @@ no_output_left() {
   local d
   for d in "$@"; do
     if [ -e "$tmp/$d" ]; then
-      failed=$((failed + 1))
-      echo "FAIL: output $d left behind after an error"
+      fail "output $d left behind after an error"
     else
-      passed=$((passed + 1))
+      pass
     fi
   done
 }
@@ -69,10 +61,9 @@ no_output_left o1 o2 o3 o4
 # A good plan writes solution.json and nothing else (no temp files).
 "$bin" plan "$src/scenarios/small_humanoid/scenario.yaml" --out "$tmp/good" >/dev/null 2>&1
 if [ -f "$tmp/good/solution.json" ] && [ "$(ls "$tmp/good" | wc -l)" -eq 1 ]; then
-  passed=$((passed + 1))
+  pass
 else
-  failed=$((failed + 1))
-  echo "FAIL: plan on small_humanoid did not write exactly solution.json"
+  fail "plan on small_humanoid did not write exactly solution.json"
 fi
 
 # Strategy names and the bound command.
@@ -101,10 +92,9 @@ assert b["partial"]["best_placements"] <= b["optimum_placements"]
 assert len(s["partial_solutions"]) >= b["optimum_placements"]
 assert s["config"]["algorithm"]["mode"] == "best"
 PY
-  passed=$((passed + 1))
+  pass
 else
-  failed=$((failed + 1))
-  echo "FAIL: bound.json of small_humanoid: $(cat "$tmp/bound.out")"
+  fail "bound.json of small_humanoid: $(cat "$tmp/bound.out")"
 fi
 
 # check DESCRIPTION -- command...: passes when the command succeeds.
@@ -112,10 +102,9 @@ check() {
   local what=$1
   shift 2
   if "$@"; then
-    passed=$((passed + 1))
+    pass
   else
-    failed=$((failed + 1))
-    echo "FAIL: $what"
+    fail "$what"
   fi
 }
 
@@ -209,5 +198,4 @@ for phase in "paper guard sampling" "best verification"; do
     grep -q "^no target point covered: phase '${phase#* }': " "$tmp/out"
 done
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

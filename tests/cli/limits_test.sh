@@ -3,14 +3,8 @@
 # within a time limit, with one printable line on stderr naming the file (and key). Each case
 # failed before the policy (exit 3, a hang, silent acceptance or a message naming no file).
 # Usage: limits_test.sh PLACECOVER_BINARY SOURCE_DIR
-set -u
-bin=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-export PLACECOVER_CACHE_DIR="$tmp/cache"
-passed=0
-failed=0
+# shellcheck source-path=SCRIPTDIR source=common.sh
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 
 # expect CODE TEXT -- command...: within LIMITS_TEST_TIMEOUT (60) s exit CODE, stderr one line holding TEXT (fixed
 # string) and printable ASCII only.
@@ -21,10 +15,9 @@ expect() {
   local rc=$?
   if [ "$rc" -eq "$code" ] && { [ -z "$text" ] || grep -qF -- "$text" "$tmp/err"; } &&
     [ "$(grep -c . "$tmp/err")" -le 1 ] && ! LC_ALL=C grep -q '[^[:print:]]' "$tmp/err"; then
-    passed=$((passed + 1))
+    pass
   else
-    failed=$((failed + 1))
-    echo "FAIL: $* -> rc $rc (want $code, '$text'), stderr: $(head -c 400 "$tmp/err")"
+    fail "$* -> rc $rc (want $code, '$text'), stderr: $(head -c 400 "$tmp/err")"
   fi
 }
 
@@ -214,10 +207,9 @@ expect 2 "--samples: expected a sample count in 1..1000000000" -- \
 expect 2 "--resolution: expected a resolution >= 0.001 m" -- \
   "$bin" reachmap build "$humanoid" --samples 2000 --resolution 1e-7 --out "$tmp/empty.pcrm"
 if [ -e "$tmp/wrap.pcrm" ] || [ -e "$tmp/empty.pcrm" ]; then
-  failed=$((failed + 1))
-  echo "FAIL: a refused reachmap build wrote its map"
+  fail "a refused reachmap build wrote its map"
 else
-  passed=$((passed + 1))
+  pass
 fi
 
 # ---- Messages that named no file or key, or misnamed the problem.
@@ -233,5 +225,4 @@ expect 2 "$tmp/dir.yaml: not a regular file (a directory)" -- "$bin" robot check
 printf 'robot: x\n\001\002\377: 3\n' >"$tmp/binary.yaml"
 expect 2 "$tmp/binary.yaml: unknown key '\\x01\\x02\\xFF'" -- "$plan" "$tmp/binary.yaml"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

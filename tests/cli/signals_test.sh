@@ -5,14 +5,8 @@
 # link; a scenario name never escapes out/; orphan temp files are removed; the last stderr line
 # of a failing run is the error.
 # Usage: signals_test.sh PLACECOVER_BINARY SOURCE_DIR
-set -u
-bin=$1
-src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-export PLACECOVER_CACHE_DIR="$tmp/cache"
-passed=0
-failed=0
+# shellcheck source-path=SCRIPTDIR source=common.sh
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 small="$src/scenarios/small_humanoid/scenario.yaml"
 
 # check DESCRIPTION -- command...: passes when the command succeeds.
@@ -20,10 +14,9 @@ check() {
   local what=$1
   shift 2
   if "$@"; then
-    passed=$((passed + 1))
+    pass
   else
-    failed=$((failed + 1))
-    echo "FAIL: $what"
+    fail "$what"
   fi
 }
 
@@ -241,5 +234,4 @@ check "raw bytes of a path are escaped in the error line ($(tail -n 1 "$tmp/err"
   grep -q 'bad\\x01\\xffname.yaml' <(tail -n 1 "$tmp/err")
 check "one stderr line for an unreadable scenario" -- test "$(wc -l <"$tmp/err")" -eq 1
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish
