@@ -82,11 +82,13 @@ class DocumentScan : public YAML::EventHandler {
   bool content = false;
   YAML::Mark start;
   std::uint64_t nodes = 0;              // of this document, at most limits::kMaxYamlNodes + 1
+  std::uint64_t distinct = 0;           // nodes yaml-cpp builds (an alias shares its anchor's)
   std::optional<YAML::Mark> recursion;  // the first recursive alias
 
   void OnDocumentStart(const YAML::Mark& /*mark*/) override {
     content = false;
     nodes = 0;
+    distinct = 0;
     recursion.reset();
     open_.clear();
     count_.clear();
@@ -149,11 +151,13 @@ class DocumentScan : public YAML::EventHandler {
   }
   void leaf(const YAML::Mark& mark, YAML::anchor_t anchor) {
     node(mark);
+    ++distinct;
     name(anchor, 1, false);
     add(1);
   }
   void begin(const YAML::Mark& mark, YAML::anchor_t anchor) {
     node(mark);
+    ++distinct;
     name(anchor, 1, true);
     open_.push_back({anchor, 1});
   }
@@ -165,6 +169,10 @@ class DocumentScan : public YAML::EventHandler {
     add(done.nodes);
   }
 };
+
+// Memory of one node of a loaded yaml-cpp 0.7 tree (measured with the CLI: 470-530 bytes per
+// node for 4 M scalars in block lists, flow lists and mappings; rounded up).
+constexpr double kYamlNodeBytes = 550.0;
 
 // One document only (empty ones after it are fine). Bounded: yaml-cpp 0.7 reports empty
 // documents forever after a stray ',' behind a flow mapping ("{a: 1},"), where LoadAll never
@@ -186,6 +194,8 @@ void checkDocuments(const std::string& text, const std::string& file) {
       throw ParseError(file, "more than " + std::to_string(limits::kMaxYamlNodes) +
                                  " YAML nodes (aliases count at every use; docs/limits.md)");
     }
+    limits::checkMemory(static_cast<double>(scan.distinct) * kYamlNodeBytes, file,
+                        "the YAML tree of " + std::to_string(scan.distinct) + " nodes");
     if (documents > 1 && scan.content && second_line < 0) second_line = scan.start.line + 1;
     if (documents > kMaxDocuments) {
       throw ParseError(file, "malformed YAML: more than " + std::to_string(kMaxDocuments) +

@@ -221,6 +221,25 @@ TEST(YamlLimits, RecursiveAliasesAreRefused) {
 
 // The node count is taken from the parser's events (an alias counts as its anchor's nodes), so a
 // bomb far past 2^64 expanded nodes is refused at once and the count does not wrap.
+// yaml-cpp takes about 500 bytes a node: the tree's memory is checked from the parser's events
+// before it is built (a 256 MiB file of "- 1" lines would have needed 23 GB). An alias shares its
+// anchor's node.
+TEST(YamlLimits, TreeAboveTheMemoryIsRefusedBeforeItIsBuilt) {
+  const ScopedEnv env("PLACECOVER_MAX_MEMORY", "1000000");
+  std::string list = "[1";
+  for (int i = 1; i < 10000; ++i) list += ", 1";
+  list += "]";
+  EXPECT_EQ(errorOf([&] { YamlNode::loadText("x: " + list + "\n", "f.yaml"); }),
+            "f.yaml: the YAML tree of 10003 nodes needs an estimated 5.2 MiB of memory, more than "
+            "the 976.6 KiB this machine has (docs/limits.md)");
+  std::string aliases = "a: &a [1";
+  for (int i = 1; i < 500; ++i) aliases += ", 1";
+  aliases += "]\nb: [*a";
+  for (int i = 1; i < 500; ++i) aliases += ", *a";
+  aliases += "]\n";
+  EXPECT_EQ(errorOf([&] { YamlNode::loadText(aliases, "f.yaml"); }), "(no error)");
+}
+
 TEST(YamlLimits, AliasCountSaturates) {
   const std::string text = aliasBomb(40, 10);
   EXPECT_EQ(errorOf([&] { YamlNode::loadText(text, "f.yaml"); }),
