@@ -13,12 +13,16 @@
 #   FUZZ_SEEDS_ONLY=1      build and set up the corpora, run every seed and regression once
 #   FUZZ_REGRESSIONS=0     skip fuzz/regressions/ (default: run them first; any failure fails)
 #   FUZZ_RUNS=N            stop a harness after N executions too (libFuzzer's -runs; whichever
-#                          of SECONDS and N comes first)
-#   FUZZ_SEED=N            libFuzzer's -seed (default: random). CI uses a fixed one; a run is
-#                          still not repeatable across machines (libFuzzer reads the seed folders
-#                          in directory order, which differs between file systems), nor quite
-#                          between processes (with address-space randomisation the coverage of one
-#                          input differs by a few edges from one process to the next)
+#                          of SECONDS and N comes first; per worker)
+#   FUZZ_WORKERS=N         processes per harness (default 1), sharing its corpus; worker K > 1
+#                          logs to logs/fuzz_HARNESS.wK.log and the executions are summed.
+#                          FUZZ_PARALLEL x FUZZ_WORKERS processes run at once
+#   FUZZ_SEED=N            libFuzzer's -seed (default: random; worker K gets N + K - 1). CI uses
+#                          a fixed one; a run is still not repeatable across machines (libFuzzer
+#                          reads the seed folders in directory order, which differs between file
+#                          systems), nor quite between processes (with address-space randomisation
+#                          the coverage of one input differs by a few edges from one process to
+#                          the next)
 #   FUZZ_FRESH_CORPUS=1    start from the seeds only, as CI does, in a temporary corpus (the kept
 #                          corpus in FUZZ_BUILD_DIR/corpus is neither read nor grown)
 #   PLACECOVER_CLI=FILE    the placecover CLI that writes the map and solution seeds (default:
@@ -50,6 +54,8 @@ build=$(cd "$build" && pwd)
 cxx=${FUZZ_CXX:-clang++-14}
 jobs=${FUZZ_JOBS:-$(nproc)}
 parallel=${FUZZ_PARALLEL:-1}
+workers=${FUZZ_WORKERS:-1}
+[[ $workers =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: FUZZ_WORKERS must be a positive integer" >&2; exit 2; }
 findings=$build/findings
 mkdir -p "$findings" "$build/logs"
 
@@ -184,7 +190,6 @@ run_one() {
   local common=(-timeout=10 -rss_limit_mb=2048 -max_len="${max_len[$h]}"
                 -dict="$root/fuzz/dict/${dict[$h]}.dict" -artifact_prefix="$findings/$h-"
                 -print_final_stats=1 -close_fd_mask=1)
-  if [[ -n ${FUZZ_SEED:-} ]]; then common+=(-seed="$FUZZ_SEED"); fi
   local corpus=$build/corpus/$h
   if [[ ${FUZZ_FRESH_CORPUS:-0} == 1 ]]; then corpus=$PLACECOVER_FUZZ_TMPDIR/corpus-$h; fi
   mkdir -p "$corpus"
@@ -207,23 +212,45 @@ run_one() {
     done
     rm -f "$reg_log.one"
   fi
+  local logs=("$log") bad_log=$log
   if [[ ${FUZZ_SEEDS_ONLY:-0} == 1 ]]; then
-    "${guard[@]}" "$exe" "${common[@]}" -runs=0 \
+    local seed=()
+    if [[ -n ${FUZZ_SEED:-} ]]; then seed=(-seed="$FUZZ_SEED"); fi
+    "${guard[@]}" "$exe" "${common[@]}" "${seed[@]}" -runs=0 \
       "$corpus" "$seeds/$h" >>"$log" 2>&1 || rc=$?
   else
     local limits=(-max_total_time="$seconds")
     if [[ -n ${FUZZ_RUNS:-} ]]; then limits+=(-runs="$FUZZ_RUNS"); fi
-    "${guard[@]}" "$exe" "${common[@]}" "${limits[@]}" "$corpus" "$seeds/$h" \
-      >>"$log" 2>&1 || rc=$?
+    local k pids=()
+    for ((k = 1; k <= workers; k++)); do
+      local wlog=$log seed=()
+      if [[ $k -gt 1 ]]; then
+        wlog=$build/logs/fuzz_$h.w$k.log
+        : >"$wlog"
+        logs+=("$wlog")
+      fi
+      if [[ -n ${FUZZ_SEED:-} ]]; then seed=(-seed="$((FUZZ_SEED + k - 1))"); fi
+      "${guard[@]}" "$exe" "${common[@]}" "${seed[@]}" "${limits[@]}" "$corpus" "$seeds/$h" \
+        >>"$wlog" 2>&1 &
+      pids+=($!)
+    done
+    for ((k = 0; k < workers; k++)); do
+      local one=0
+      wait "${pids[k]}" || one=$?
+      if [[ $one -ne 0 && $rc -eq 0 ]]; then rc=$one bad_log=${logs[k]}; fi
+    done
   fi
   local execs speed result
-  execs=$(awk '/^stat::number_of_executed_units:/ {s += $2} END {print s + 0}' "$log")
-  speed=$(awk '/^stat::average_exec_per_sec:/ {v = $2} END {print v + 0}' "$log")
-  result=$(classify "$log" "$rc")
+  execs=$(awk '/^stat::number_of_executed_units:/ {s += $2} END {print s + 0}' "${logs[@]}")
+  speed=$(awk '/^stat::average_exec_per_sec:/ {v[FILENAME] = $2}
+               END {for (f in v) s += v[f]; print s + 0}' "${logs[@]}")
+  result=$(classify "$bad_log" "$rc")
+  local note=""
+  [[ $workers -eq 1 ]] || note=" ($workers workers)"
   [[ $reg_rc -eq 0 ]] || result="$result; regressions FAIL"
   {
-    printf '%-9s %12s execs %8s exec/s %6s corpus  %s\n' "$h" "$execs" "$speed" \
-      "$(find "$corpus" -type f | wc -l)" "$result"
+    printf '%-9s %12s execs %8s exec/s %6s corpus%s  %s\n' "$h" "$execs" "$speed" \
+      "$(find "$corpus" -type f | wc -l)" "$note" "$result"
     cat "$reg_log"
   } >"$build/logs/fuzz_$h.result"
 }
