@@ -120,8 +120,8 @@ TEST(UrdfLimits, ShapeSizesMustBePositiveAndFinite) {
 
 TEST(UrdfLimits, MeshScaleMustBeFiniteAndNonZero) {
   std::string s = urdf({});
-  s.replace(s.find("<sphere radius=\"0.05\"/>"), 23,
-            "<mesh filename=\"m.stl\" scale=\"nan 1 1\"/>");
+  const std::string sphere = R"(<sphere radius="0.05"/>)";
+  s.replace(s.find(sphere), sphere.size(), R"(<mesh filename="m.stl" scale="nan 1 1"/>)");
   EXPECT_EQ(errorOf(s),
             "two.urdf: link 'l1' <visual> <geometry> <mesh scale=\"nan 1 1\">: expected a finite "
             "number");
