@@ -173,6 +173,7 @@ classify() {
   local log=$1 rc=$2
   if [[ $rc -eq 0 ]]; then echo ok; return; fi
   if [[ $rc -eq 124 || $rc -eq 137 ]]; then echo "hang(wall-clock cap)"
+  elif [[ $rc -eq 72 ]] && grep -q "libFuzzer: run interrupted" "$log"; then echo "interrupted(signal)"
   elif grep -q "libFuzzer: timeout" "$log"; then echo timeout
   elif grep -q "libFuzzer: out-of-memory\|allocation-size-too-big\|requested allocation size" "$log"; then echo oom
   elif grep -q "LeakSanitizer" "$log"; then echo leak
