@@ -370,16 +370,34 @@ RobotDescription parseUrdf(const std::string& xml, const std::string& source,
   }
   urdf::ModelInterfaceSharedPtr urdf_model;
   {
+    // urdfdom 3.0 builds some messages with names and values from the file inside the printf
+    // format (a material without a colour, for one), and console_bridge formats a message only
+    // when a handler is set. So a file with a '%' is read with no handler: no message, no format.
+    const bool has_percent = xml.find('%') != std::string::npos;
     std::lock_guard<std::mutex> lock(parserMutex());
     CaptureHandler handler;
-    console_bridge::useOutputHandler(&handler);
-    urdf_model = urdf::parseURDF(xml);
+    if (has_percent) {
+      console_bridge::noOutputHandler();
+    } else {
+      console_bridge::useOutputHandler(&handler);
+    }
+    try {
+      urdf_model = urdf::parseURDF(xml);
+    } catch (...) {
+      console_bridge::restorePreviousOutputHandler();
+      throw;
+    }
     console_bridge::restorePreviousOutputHandler();
     if (!urdf_model) {
-      throw ParseError(
-          source, limits::printable("invalid URDF: " + (handler.first_error.empty()
-                                                            ? std::string("urdfdom rejected it")
-                                                            : firstLine(handler.first_error))));
+      std::string reason = "urdfdom rejected it";
+      if (has_percent) {
+        reason +=
+            " (its reason is not shown: the file has a '%', which urdfdom's messages would read as "
+            "a printf format)";
+      } else if (!handler.first_error.empty()) {
+        reason = firstLine(handler.first_error);
+      }
+      throw ParseError(source, limits::printable("invalid URDF: " + reason));
     }
   }
   warnDegreeOrigins(degree_origins, source);

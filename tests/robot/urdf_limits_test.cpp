@@ -96,6 +96,28 @@ TEST(UrdfLimits, ValuesThatAreNotNumbersAreRefusedBeforeUrdfdom) {
   EXPECT_THAT(errorOf(urdf(v)), HasSubstr("'0x10' is not a number"));
 }
 
+// Found reading the fuzz_urdf log (an ASan warning about a "%]" that reached printf) and urdfdom:
+// its messages about materials, and others, put names from the file into the printf format, so a
+// <material name="%n..."> without a colour crashed the CLI (SIGSEGV in vfprintf, or glibc's
+// "%n in writable segment" abort), although urdfdom then accepts the file. A file with a '%' is
+// read with urdfdom's logging off.
+TEST(UrdfLimits, PercentSignsInNamesNeverReachPrintf) {
+  const std::string robot = R"(<robot name="two">)";
+  const auto withRobotChild = [&robot](const std::string& child) {
+    std::string s = urdf({});
+    s.replace(s.find(robot), robot.size(), robot + child);
+    return s;
+  };
+  EXPECT_EQ(errorOf(withRobotChild(R"(<material name="%n%n%n%n%n%n%n%n%s%s%s%s"/>)")),
+            "(no error)");
+  // A file urdfdom rejects: with a '%' its reason is not shown, without one it still is.
+  EXPECT_EQ(errorOf(withRobotChild(R"(<link name="l%n"/><link name="l%n"/>)")),
+            "two.urdf: invalid URDF: urdfdom rejected it (its reason is not shown: the file has a "
+            "'%', which urdfdom's messages would read as a printf format)");
+  EXPECT_THAT(errorOf(withRobotChild(R"(<link name="l2"/><link name="l2"/>)")),
+              HasSubstr("invalid URDF: link 'l2' is not unique"));
+}
+
 TEST(UrdfLimits, NonFiniteInertialOriginIsRefused) {
   Values v;
   v.origin = "0 nan 0";

@@ -1,0 +1,1 @@
+<robot name="r"><material name="%n%n%n%n%n%n%n%n%n%n"/><link name="a"/></robot>
