@@ -55,6 +55,8 @@ placecover_find_package(nanoflann)
 placecover_find_package(PkgConfig)
 placecover_pkg_check_module(ZSTD libzstd)
 placecover_pkg_check_module(TINYXML2 tinyxml2)
+# TinyXML 1: the XML parser urdfdom 3.0 reads a URDF with (the URDF checks read the same tree).
+placecover_pkg_check_module(TINYXML tinyxml)
 placecover_pkg_check_module(CBC cbc)
 # Reachability map slices as PNG pictures (libpng's simplified write API).
 placecover_find_package(PNG 1.6)

@@ -1,4 +1,4 @@
 placecover_add_layer(robot
   SOURCES robot_model.cpp urdf_loader.cpp kinematics.cpp ik.cpp
   DEPS placecover::geometry Eigen3::Eigen
-  PRIVATE_DEPS urdfdom::urdfdom_model PkgConfig::TINYXML2)
+  PRIVATE_DEPS urdfdom::urdfdom_model PkgConfig::TINYXML2 PkgConfig::TINYXML)

@@ -1,6 +1,7 @@
 #include "placecover/robot/urdf_loader.hpp"
 
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -167,12 +168,12 @@ JointType toJointType(const urdf::Joint& j, const std::string& source) {
 }
 
 // "joint 'j1'" / "link 'l1' <collision>": where an <origin> sits, for warnings.
-std::string originOwner(const tinyxml2::XMLElement& origin) {
+std::string originOwner(const TiXmlElement& origin) {
   std::string where;
-  for (const tinyxml2::XMLNode* n = origin.Parent(); n != nullptr; n = n->Parent()) {
-    const tinyxml2::XMLElement* e = n->ToElement();
+  for (const TiXmlNode* n = origin.Parent(); n != nullptr; n = n->Parent()) {
+    const TiXmlElement* e = n->ToElement();
     if (e == nullptr) break;
-    const std::string tag = e->Name();
+    const std::string tag = e->Value();
     const char* name = e->Attribute("name");
     if ((tag == "joint" || tag == "link") && name != nullptr) {
       std::string out = tag;
@@ -187,9 +188,9 @@ std::string originOwner(const tinyxml2::XMLElement& origin) {
 }
 
 // Collects the <origin rpy="..."> elements with an angle beyond 2 pi in magnitude.
-void collectDegreeOrigins(const tinyxml2::XMLElement& e, std::vector<std::string>& out) {
+void collectDegreeOrigins(const TiXmlElement& e, std::vector<std::string>& out) {
   for (const auto* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
-    const char* rpy = std::string(c->Name()) == "origin" ? c->Attribute("rpy") : nullptr;
+    const char* rpy = std::string(c->Value()) == "origin" ? c->Attribute("rpy") : nullptr;
     if (rpy != nullptr) {
       std::istringstream in(rpy);
       double v = 0.0;
@@ -276,9 +277,9 @@ std::string rangeError(const std::string& tag, const std::string& attr, double v
 
 // Every number urdfdom would read is finite and in its range (urdfdom itself takes a NaN mass
 // as no inertial and a NaN size as a shape): fails naming the element.
-void checkNumbers(const tinyxml2::XMLElement& e, const std::string& source) {
+void checkNumbers(const TiXmlElement& e, const std::string& source) {
   for (const auto* c = e.FirstChildElement(); c != nullptr; c = c->NextSiblingElement()) {
-    const std::string tag = c->Name();
+    const std::string tag = c->Value();
     for (const auto& [t, attr] : kNumericAttributes) {
       const char* text = tag == t ? c->Attribute(attr) : nullptr;
       if (text == nullptr) continue;
@@ -311,7 +312,7 @@ void checkNumbers(const tinyxml2::XMLElement& e, const std::string& source) {
 // Joints that form a cycle (a link that is its own ancestor) are refused before urdfdom reads the
 // file: urdfdom links them with shared_ptr and, when it then fails on a later joint, drops a model
 // that keeps itself alive (a leak; found by fuzz/urdf_fuzzer).
-void checkJointTree(const tinyxml2::XMLElement& robot, const std::string& source) {
+void checkJointTree(const TiXmlElement& robot, const std::string& source) {
   std::map<std::string, std::vector<std::string>, std::less<>> children;
   for (const auto* j = robot.FirstChildElement("joint"); j != nullptr;
        j = j->NextSiblingElement("joint")) {
@@ -364,9 +365,26 @@ RobotDescription parseUrdf(const std::string& xml, const std::string& source,
     if (doc.RootElement() == nullptr || std::string(doc.RootElement()->Name()) != "robot") {
       throw ParseError(source, "not a URDF: the root element must be <robot>");
     }
-    collectDegreeOrigins(*doc.RootElement(), degree_origins);
-    checkNumbers(*doc.RootElement(), source);
-    checkJointTree(*doc.RootElement(), source);
+  }
+  {
+    // The checks read the tree urdfdom will build: TinyXML 1's, from the same call urdfdom makes.
+    // tinyxml2 (above, for its messages) reads some texts otherwise: TinyXML 1 takes a byte such
+    // as 0xEE as the start of a 3-byte character and swallows the "<p" of a <parent> after it, so
+    // the checks would see another joint tree or miss an element that urdfdom reads (fuzz_robot).
+    TiXmlDocument doc;
+    doc.Parse(xml.c_str());
+    if (doc.Error()) {
+      std::string why = firstLine(doc.ErrorDesc());
+      if (!why.empty() && why.back() == '.') why.pop_back();
+      throw ParseError(source,
+                       limits::printable("malformed XML at line " + std::to_string(doc.ErrorRow()) +
+                                         ": " + why + " (TinyXML, which urdfdom uses)"));
+    }
+    const TiXmlElement* robot = doc.FirstChildElement("robot");
+    if (robot == nullptr) throw ParseError(source, "not a URDF: the root element must be <robot>");
+    collectDegreeOrigins(*robot, degree_origins);
+    checkNumbers(*robot, source);
+    checkJointTree(*robot, source);
   }
   urdf::ModelInterfaceSharedPtr urdf_model;
   {

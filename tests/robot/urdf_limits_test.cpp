@@ -229,5 +229,34 @@ TEST(UrdfLimits, JointCycleIsRefusedBeforeUrdfdomReadsTheFile) {
   EXPECT_THAT(errorOf(longer), HasSubstr("the joints form a cycle through link 'b'"));
 }
 
+// Found by fuzz/robot_fuzzer: urdfdom reads the file with TinyXML 1, which (in a file with an
+// <?xml?> declaration and no other encoding) takes a byte such as 0xEE for the start of a 3-byte
+// character and swallows the "<p" after it. tinyxml2 does not, so checks on its tree saw joint j as
+// a -> b, while urdfdom read its second <parent>: b -> b, a cycle (and, with joint k failing, the
+// leak of the test above). The checks now read TinyXML 1's tree.
+TEST(UrdfLimits, ChecksReadTheTreeUrdfdomReads) {
+  const std::string xml =
+      "<?xml version=\"1.0\"?><robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
+      "<joint name=\"j\" type=\"fixed\">\xEE<parent link=\"a\"/><child link=\"b\"/>"
+      "<parent link=\"b\"/></joint>"
+      "<joint name=\"k\" type=\"fixed\"><parent link=\"b\"/><child link=\"nowhere\"/></joint>"
+      "</robot>";
+  EXPECT_THAT(errorOf(xml), HasSubstr("the joints form a cycle through link 'b'"));
+  // The same byte before a comment: tinyxml2 sees a comment, urdfdom a first <mass> of NaN.
+  const auto withHiddenMass = [](const std::string& before) {
+    std::string s = urdf({});
+    s.insert(s.find("<mass value=\"2\"/>"), before + "<!-- <mass value=\"nan\"/> -->");
+    return s;
+  };
+  EXPECT_THAT(errorOf(withHiddenMass("\xEE")),
+              HasSubstr("link 'base' <inertial> <mass value=\"nan\">: expected a finite number"));
+  // Without that byte the comment is a comment for both.
+  EXPECT_EQ(errorOf(withHiddenMass("")), "(no error)");
+  // And where TinyXML 1 cannot read what tinyxml2 could, its reason is the error.
+  EXPECT_EQ(
+      errorOf("<?xml version=\"1.0\"?><robot name=\"r\"><link name=\"a\">\xEE</link></robot>"),
+      "two.urdf: malformed XML at line 1: Error reading end tag (TinyXML, which urdfdom uses)");
+}
+
 }  // namespace
 }  // namespace placecover::robot
