@@ -5,7 +5,8 @@
 
 namespace placecover::geometry::detail {
 
-/// Refuses a Collada document assimp 5.2 cannot read safely: not well-formed XML; an array whose
+/// Refuses a Collada document assimp 5.2 cannot read safely. It reads the file with pugixml, as
+/// assimp does, and refuses: not well-formed XML; no <COLLADA> element; an array whose
 /// 'count' differs from the values it holds; an accessor that reads past its array; a primitive
 /// (<triangles>, <polylist>, ...) without <input> or <p>, whose index count disagrees with its
 /// 'count', <vcount> and inputs, or whose indices exceed their sources. On such files assimp

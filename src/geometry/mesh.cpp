@@ -5,9 +5,11 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <array>
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <sstream>
+#include <string_view>
 #include <utility>
 
 #include "collada_check.hpp"
@@ -67,11 +69,33 @@ void collectNode(const aiScene* scene, const aiNode* node, const aiMatrix4x4& pa
   for (unsigned c = 0; c < node->mNumChildren; ++c) collectNode(scene, node->mChildren[c], M, out);
 }
 
-// Collada files are checked before assimp reads them (collada_check.hpp).
-void checkColladaFile(const std::filesystem::path& path) {
+// The formats placecover reads. assimp chooses its importer by the file's extension, and sniffs
+// the content when no importer (or more than one) claims it: a Collada text named .txt or .xml,
+// or a zipped Collada (.zae), then reached the Collada importer without the check below
+// (finding 12 in docs/benchmarks.md). Each extension here names exactly one assimp importer.
+// PLY is refused: assimp 5.2's PLY reader aborts (ai_assert) on malformed files, and the fuzzer
+// found one within 200 runs (finding 13); there is no structural check for it as for Collada.
+constexpr std::array<std::string_view, 3> kMeshFormats = {".stl", ".obj", ".dae"};
+
+std::string lowerExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+void checkFormat(const std::filesystem::path& path, const std::string& ext) {
+  if (std::find(kMeshFormats.begin(), kMeshFormats.end(), ext) != kMeshFormats.end()) return;
+  std::string what = path.extension().empty()
+                         ? std::string("a mesh file needs an extension")
+                         : "unsupported mesh format '" + path.extension().string() + "'";
+  what += " (placecover reads .stl, .obj and .dae files";
+  if (ext == ".ply") what += "; assimp 5.2 aborts on malformed PLY files: convert it to STL or OBJ";
+  throw ParseError(path.string(), limits::printable(what + ")"));
+}
+
+// Collada files are checked before assimp reads them (collada_check.hpp).
+void checkColladaFile(const std::filesystem::path& path, const std::string& ext) {
   if (ext != ".dae") return;
   detail::checkCollada(limits::readInputFile(path, limits::kMaxMeshFileBytes, "mesh file"),
                        path.string());
@@ -88,7 +112,9 @@ TriangleMesh loadMesh(const std::filesystem::path& path, const Eigen::Vector3d& 
         << ") must be finite and non-zero";
     throw ParseError(path.string(), msg.str());
   }
-  checkColladaFile(path);
+  const std::string ext = lowerExtension(path);
+  checkFormat(path, ext);
+  checkColladaFile(path, ext);
   Assimp::Importer importer;
   // Mesh data is meant in the frame it was authored in (a URDF link frame, a scenario part), as
   // MoveIt's geometric_shapes and RViz read it. assimp would turn every Collada scene into its own

@@ -207,7 +207,107 @@ TEST(MeshLimits, MalformedColladaXmlIsRefused) {
   EXPECT_THAT(errorOf(dae), HasSubstr(dae.string() + ": not well-formed Collada XML (line "));
   EXPECT_EQ(errorOf(dir.write("other.dae", "<?xml version=\"1.0\"?><mesh/>")),
             (dir.path() / "other.dae").string() +
-                ": not a Collada document (the root element is not <COLLADA>)");
+                ": not a Collada document (no <COLLADA> element at the top level)");
+}
+
+// Finding 12 (docs/benchmarks.md): assimp 5.2 reads Collada with pugixml, and the check read it
+// with tinyxml2. A quote inside a DOCTYPE or an XML declaration ends that construct at a
+// different place for each parser, so a <COLLADA> that tinyxml2 read as part of a comment was the
+// one assimp read: with a primitive without <input>, the Release CLI aborted (ai_assert) after
+// the check had passed. These tests abort the test binary with the tinyxml2 check.
+TEST(MeshLimits, ColladaCheckReadsTheTreeAssimpReads) {
+  testing::TempDir dir;
+  const std::string quad = ColladaQuad().text();
+  const std::string body = quad.substr(quad.find("<COLLADA"));
+  const std::string hidden =
+      "\n<COLLADA><library_geometries><geometry><mesh><triangles count=\"1\"></triangles>"
+      "</mesh></geometry></library_geometries></COLLADA>\n<!-- -->\n" +
+      body;
+  const auto doctype = dir.write("doctype.dae", "<!DOCTYPE COLLADA [ '> <!-- ' ]>" + hidden);
+  EXPECT_EQ(errorOf(doctype), doctype.string() +
+                                  ": Collada <triangles> at line 2: no <input> (assimp cannot "
+                                  "read such a primitive)");
+  const auto declaration = dir.write("declaration.dae", R"(<?xml a="?><!--" />)" + hidden);
+  EXPECT_THAT(errorOf(declaration),
+              HasSubstr("declaration.dae: Collada <triangles> at line 2: no <input>"));
+  // A DOCTYPE both parsers read alike is no obstacle.
+  EXPECT_EQ(
+      loadMesh(dir.write("plain_doctype.dae", "<!DOCTYPE COLLADA>\n" + body)).triangles.size(), 2U);
+  // Text is read as assimp reads it (pugixml's text(): the first PCDATA child, also after a
+  // comment): tinyxml2's GetText() saw no indices here and refused a file assimp reads.
+  ColladaQuad commented;
+  commented.primitive =
+      R"(<triangles count="2"><input semantic="VERTEX" source="#vtx" offset="0"/>
+      <p><!-- c -->0 1 2 0 2 3</p></triangles>)";
+  EXPECT_EQ(loadMesh(dir.write("commented.dae", commented.text())).triangles.size(), 2U);
+  commented.primitive =
+      R"(<triangles count="2"><input semantic="VERTEX" source="#vtx" offset="0"/>
+      <p><!-- c -->0 1 2 0 2 23</p></triangles>)";
+  EXPECT_THAT(errorOf(dir.write("commented_range.dae", commented.text())),
+              HasSubstr("index 23 at position 5 is out of range"));
+}
+
+// Finding 12: assimp sniffs the content of a file whose extension no importer (or several)
+// claims, so a Collada text named .txt or .xml reached the Collada importer without the check
+// (the Release CLI aborted), and a zipped .zae would have too. Only .stl, .obj and .dae are read,
+// and each of them names one importer: a Collada text named .stl or .obj is not sniffed.
+TEST(MeshLimits, OnlyStlObjAndDaeFilesAreRead) {
+  testing::TempDir dir;
+  const std::string bad =
+      "<COLLADA><library_geometries><geometry><mesh><triangles count=\"1\"></triangles>"
+      "</mesh></geometry></library_geometries></COLLADA>";
+  for (const char* name : {"bad.txt", "bad.xml", "bad.zae", "bad.dae.bak"}) {
+    const auto p = dir.write(name, bad);
+    EXPECT_EQ(errorOf(p), p.string() + ": unsupported mesh format '" + p.extension().string() +
+                              "' (placecover reads .stl, .obj and .dae files)");
+  }
+  const auto bare = dir.write("bad", bad);
+  EXPECT_EQ(errorOf(bare), bare.string() +
+                               ": a mesh file needs an extension (placecover reads .stl, .obj "
+                               "and .dae files)");
+  EXPECT_THAT(errorOf(dir.write("quad.stl", ColladaQuad().text())),
+              HasSubstr("quad.stl: cannot read mesh: "));
+  EXPECT_THAT(errorOf(dir.write("quad.obj", bad)), HasSubstr("quad.obj: mesh holds no triangle"));
+  EXPECT_EQ(loadMesh(dir.write("QUAD.DAE", ColladaQuad().text())).triangles.size(), 2U);
+  EXPECT_THAT(errorOf(dir.write("BAD.DAE", bad)), HasSubstr("no <input>"));
+}
+
+// Finding 13: fuzz_mesh, given PLY files, found within 200 runs a 300-byte PLY file (a face line
+// with a stray token, then a second header) on which assimp 5.2 aborts in its triangulation
+// (ai_assert numOut != pMesh->mNumFaces), in the Release CLI too. PLY files are refused.
+TEST(MeshLimits, PlyFilesAreRefused) {
+  testing::TempDir dir;
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1 z\nelement face 4\n"
+      "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0\n"
+      "3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const auto p = dir.write("crash.PLY", ply);
+  EXPECT_EQ(errorOf(p), p.string() +
+                            ": unsupported mesh format '.PLY' (placecover reads .stl, .obj and "
+                            ".dae files; assimp 5.2 aborts on malformed PLY files: convert it to "
+                            "STL or OBJ)");
+}
+
+// pugixml parses any depth, but the check and assimp's reader recurse: 200 000 nested <node>s
+// (2.6 MB) overflowed the stack. More than 100 levels are refused, as tinyxml2 refused them.
+TEST(MeshLimits, DeeplyNestedColladaIsRefused) {
+  testing::TempDir dir;
+  const auto nested = [](int depth) {
+    ColladaQuad quad;
+    std::string text = quad.text();
+    std::string nodes;
+    for (int i = 0; i < depth; ++i) nodes += "<node>";
+    for (int i = 0; i < depth; ++i) nodes += "</node>";
+    text.insert(text.find("<library_visual_scenes>"),
+                "<library_nodes>\n" + nodes + "</library_nodes>");
+    return text;
+  };
+  EXPECT_EQ(loadMesh(dir.write("ok.dae", nested(90))).triangles.size(), 2U);
+  EXPECT_THAT(errorOf(dir.write("deep.dae", nested(200000))),
+              HasSubstr("deep.dae: Collada <node> at line 11: elements nested deeper than 100 "
+                        "levels"));
 }
 
 }  // namespace

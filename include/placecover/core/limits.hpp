@@ -16,7 +16,7 @@ inline constexpr std::uint64_t kMiB = std::uint64_t{1} << 20U;
 
 /// Text inputs: scenario and robot YAML, URDF, SRDF, solution and summary JSON.
 inline constexpr std::uint64_t kMaxTextFileBytes = 256 * kMiB;
-/// Mesh files (STL, OBJ, PLY, DAE, ...), checked before assimp opens them.
+/// Mesh files (STL, OBJ, DAE), checked before assimp opens them.
 inline constexpr std::uint64_t kMaxMeshFileBytes = 1024 * kMiB;
 /// Reachability map files (.pcrm).
 inline constexpr std::uint64_t kMaxMapFileBytes = 4096 * kMiB;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Triangle meshes and loading them from files (assimp: STL, OBJ, PLY, DAE, ...).
+/// Triangle meshes and loading them from files (assimp: STL, OBJ and Collada DAE).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -33,7 +33,8 @@ struct TriangleMesh {
 /// RViz do: URDF mesh data is meant in the link frame) and are converted to metres by their
 /// `<unit meter="...">`. A scale with a negative product (a mirror) flips every triangle's winding
 /// so that normals stay outward.
-/// @throws ParseError naming the file if it is missing, unreadable or holds no triangle.
+/// @throws ParseError naming the file if it is missing, unreadable, of another format than
+///         .stl, .obj or .dae (any case; PLY is refused, see docs/limits.md), or holds no triangle.
 TriangleMesh loadMesh(const std::filesystem::path& path,
                       const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 
