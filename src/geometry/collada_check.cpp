@@ -28,8 +28,9 @@ using Node = pugi::xml_node;
 constexpr std::uint64_t kUnbounded = std::numeric_limits<std::uint64_t>::max();
 
 // pugixml parses any depth without recursion, but the checks below and assimp's reader recurse:
-// 200 000 nested <node>s (a 2.6 MB file) overflowed the stack. tinyxml2, which read the file
-// before, refused more than 100 levels, so no file that loaded before is refused by this.
+// 200 000 nested <node>s (a 2.6 MB file) overflowed the stack of a first version of this check.
+// tinyxml2, which read the file before, refused more than 100 levels, so no file that loaded
+// before is refused by this.
 constexpr std::size_t kMaxDepth = 100;
 
 std::uint64_t lineAt(const std::string& xml, std::ptrdiff_t offset) {

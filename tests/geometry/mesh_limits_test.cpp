@@ -291,7 +291,8 @@ TEST(MeshLimits, PlyFilesAreRefused) {
 }
 
 // pugixml parses any depth, but the check and assimp's reader recurse: 200 000 nested <node>s
-// (2.6 MB) overflowed the stack. More than 100 levels are refused, as tinyxml2 refused them.
+// (2.6 MB) overflowed the stack of a first version of the pugixml check (SIGSEGV). More than 100
+// levels are refused, as tinyxml2 refused them.
 TEST(MeshLimits, DeeplyNestedColladaIsRefused) {
   testing::TempDir dir;
   const auto nested = [](int depth) {
