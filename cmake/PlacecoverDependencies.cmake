@@ -59,6 +59,7 @@ placecover_pkg_check_module(TINYXML2 tinyxml2)
 placecover_pkg_check_module(TINYXML tinyxml)
 # pugixml: the XML parser assimp 5.2 reads Collada with (the Collada check reads the same tree).
 placecover_pkg_check_module(PUGIXML pugixml)
+placecover_pkg_check_module(QHULL qhull_r)
 placecover_pkg_check_module(CBC cbc)
 # Reachability map slices as PNG pictures (libpng's simplified write API).
 placecover_find_package(PNG 1.6)

@@ -506,7 +506,7 @@ void bindScenario(py::module_& m) {
 py::list settingsTable() {
   pipeline::PlannerConfig defaults;
   py::list out;
-  const char* types[] = {"int", "int", "float", "bool", "str"};
+  const char* types[] = {"int", "int", "float", "bool", "str", "list[str] | None"};
   for (const pipeline::Setting& s : pipeline::settingsOf(defaults)) {
     py::dict row;
     row["path"] = s.path();

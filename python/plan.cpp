@@ -101,6 +101,20 @@ void assign(const pipeline::Setting& s, const py::handle& v) {
   } else if (auto* const* str = std::get_if<std::string*>(&s.ref)) {
     if (!py::isinstance<py::str>(v)) fail("a string");
     **str = v.cast<std::string>();
+  } else if (auto* const* list = std::get_if<pipeline::NameList*>(&s.ref)) {
+    if (v.is_none()) {
+      (*list)->reset();
+      return;
+    }
+    if (py::isinstance<py::str>(v) || !py::isinstance<py::sequence>(v)) {
+      fail("a list of strings or None");
+    }
+    std::vector<std::string> names;
+    for (const py::handle e : py::reinterpret_borrow<py::sequence>(v)) {
+      if (!py::isinstance<py::str>(e)) fail("a list of strings or None");
+      names.push_back(e.cast<std::string>());
+    }
+    **list = std::move(names);
   }
 }
 
@@ -180,7 +194,7 @@ struct Problem {
 
   std::mutex mutex;  // guards the prepared problem below (reused while clearance and map match)
   std::shared_ptr<const pipeline::PreparedProblem> prepared;
-  double prepared_clearance = 0.0;
+  coverage::TaskSettings prepared_task;
   pipeline::MapConfig prepared_map;
 };
 
@@ -311,7 +325,7 @@ std::shared_ptr<const pipeline::PreparedProblem> prepareProblem(Problem& pr,
                                                                 double& map_seconds) {
   const std::lock_guard lock(pr.mutex);
   map_seconds = 0.0;
-  if (pr.prepared && pr.prepared_clearance == c.task.clearance &&
+  if (pr.prepared && pipeline::sameWorldTask(pr.prepared_task, c.task) &&
       (pr.map || sameMap(pr.prepared_map, c.map))) {
     return pr.prepared;
   }
@@ -331,7 +345,7 @@ std::shared_ptr<const pipeline::PreparedProblem> prepareProblem(Problem& pr,
   }
   map_seconds = map_time.seconds();
   pr.prepared = p;
-  pr.prepared_clearance = c.task.clearance;
+  pr.prepared_task = c.task;
   pr.prepared_map = c.map;
   return p;
 }
@@ -410,8 +424,9 @@ class PlanCallback {
 bool sameWorld(const io::Scenario& a, const io::Scenario& b) {
   const auto& r = a.reachability;
   const auto& s = b.reachability;
-  return a.task.clearance == b.task.clearance && r.path == s.path && r.resolution == s.resolution &&
-         r.samples == s.samples && r.directions == s.directions && r.seed == s.seed;
+  return pipeline::sameWorldTask(a.task, b.task) && r.path == s.path &&
+         r.resolution == s.resolution && r.samples == s.samples && r.directions == s.directions &&
+         r.seed == s.seed;
 }
 
 void applyToScenario(io::Scenario& s, const pipeline::PlannerConfig& c) {

@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache git
   libeigen3-dev liburdfdom-dev libfcl-dev libccd-dev libompl-dev libboost-graph-dev
   libassimp-dev libtbb-dev nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
-  libnanoflann-dev libzstd-dev libtinyxml2-dev libtinyxml-dev libpugixml-dev libpng-dev coinor-libcbc-dev
+  libnanoflann-dev libzstd-dev libtinyxml2-dev libtinyxml-dev libpugixml-dev libqhull-dev libpng-dev coinor-libcbc-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-tools
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib

@@ -16,7 +16,8 @@ std::string range(const pipeline::SettingInfo& info, const pipeline::Setting& s)
     for (const auto& n : names) out += (out.empty() ? "" : " | ") + n;
     return out;
   }
-  if (std::holds_alternative<bool*>(s.ref) || std::holds_alternative<std::string*>(s.ref)) {
+  if (std::holds_alternative<bool*>(s.ref) || std::holds_alternative<std::string*>(s.ref) ||
+      std::holds_alternative<pipeline::NameList*>(s.ref)) {
     return "";
   }
   const bool lo = std::isfinite(info.min);

@@ -2,18 +2,23 @@
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include "fcl_types.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/core/log.hpp"
+#include "placecover/geometry/convex_hull.hpp"
 
 namespace placecover::collision {
 namespace {
@@ -89,6 +94,8 @@ std::shared_ptr<CollisionModel::Robot> buildRobot(const robot::RobotModel& model
       }
       RobotShape shape;
       shape.link = static_cast<int>(l);
+      shape.type = s.type;
+      shape.size = s.size;
       shape.X_LS = s.X_LS;
       shape.geometry = makeGeometry(s, meshes);
       // FCL's constructor computes the geometry's local AABB (a write: single-threaded here).
@@ -105,6 +112,113 @@ std::shared_ptr<CollisionModel::Robot> buildRobot(const robot::RobotModel& model
   return geom;
 }
 
+std::shared_ptr<fcl::CollisionGeometryd> convexOf(const geometry::TriangleMesh& hull) {
+  auto vertices =
+      std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(), hull.vertices.end());
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->reserve(hull.triangles.size() * 4);
+  for (const Eigen::Vector3i& t : hull.triangles)
+    faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+  return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles.size()), faces);
+}
+
+// The shape grown by @p pad (m, > 0): it contains every point within pad of the shape.
+std::shared_ptr<fcl::CollisionGeometryd> paddedGeometry(const RobotShape& shape, double pad) {
+  switch (shape.type) {
+    case robot::ShapeType::kBox:
+      return std::make_shared<fcl::Boxd>(shape.size.x() + 2.0 * pad, shape.size.y() + 2.0 * pad,
+                                         shape.size.z() + 2.0 * pad);
+    case robot::ShapeType::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(shape.size.x() + pad, shape.size.y() + 2.0 * pad);
+    case robot::ShapeType::kSphere:
+      return std::make_shared<fcl::Sphered>(shape.size.x() + pad);
+    case robot::ShapeType::kMesh: {
+      const auto& bvh = static_cast<const Bvh&>(*shape.geometry);
+      std::vector<Eigen::Vector3d> points(bvh.vertices, bvh.vertices + bvh.num_vertices);
+      return convexOf(geometry::paddedConvexHull(points, pad));
+    }
+  }
+  throw InvalidArgument("CollisionModel: unknown shape type");
+}
+
+void checkPadding(double v, const std::string& what) {
+  if (!(v >= 0.0) || !std::isfinite(v)) {
+    throw InvalidArgument("CollisionModel: expected a finite " + what + " >= 0, got " +
+                          std::to_string(v));
+  }
+}
+
+std::vector<int> resolveEndEffector(const robot::RobotModel& model, const PaddingSettings& pad) {
+  if (!pad.tool_links) return endEffectorLinks(model);
+  std::vector<int> links;
+  for (const std::string& name : *pad.tool_links) {
+    const int l = model.linkIndex(name);
+    if (l < 0) {
+      throw InvalidArgument("PaddingSettings::tool_links: robot '" + model.name() +
+                            "' has no link '" + name + "'");
+    }
+    links.push_back(l);
+  }
+  std::sort(links.begin(), links.end());
+  links.erase(std::unique(links.begin(), links.end()), links.end());
+  return links;
+}
+
+// Groups the environment by clearance and builds the padded robot shapes each group needs.
+void buildPadding(const robot::RobotModel& model, const PaddingSettings& pad,
+                  const CollisionModel::Robot& robot_geom, CollisionModel::Environment& env) {
+  checkPadding(pad.links, "clearance (PaddingSettings::links)");
+  checkPadding(pad.tool, "tool clearance (PaddingSettings::tool)");
+  env.end_effector = resolveEndEffector(model, pad);
+  env.shape_is_tool.assign(robot_geom.shapes.size(), 0);
+  for (std::size_t s = 0; s < robot_geom.shapes.size(); ++s) {
+    env.shape_is_tool[s] = std::binary_search(env.end_effector.begin(), env.end_effector.end(),
+                                              robot_geom.shapes[s].link)
+                               ? 1
+                               : 0;
+  }
+  const std::set<double> values(env.object_padding.begin(), env.object_padding.end());
+  std::map<std::pair<int, double>, int> made;
+  for (const double clearance : values) {
+    EnvironmentGroup g;
+    g.clearance = clearance;
+    for (std::size_t o = 0; o < env.objects.size(); ++o) {
+      if (env.object_padding[o] == clearance) g.objects.push_back(static_cast<int>(o));
+    }
+    if (values.size() == 1) {
+      g.manager = env.manager.get();
+    } else {
+      g.own_manager = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
+      for (int o : g.objects)
+        g.own_manager->registerObject(env.objects[static_cast<std::size_t>(o)].get());
+      g.own_manager->setup();
+      g.manager = g.own_manager.get();
+    }
+    g.padded_of_shape.assign(robot_geom.shapes.size(), -1);
+    for (std::size_t s = 0; s < robot_geom.shapes.size(); ++s) {
+      const double v = env.shape_is_tool[s] != 0 ? pad.tool : clearance;
+      if (!(v > 0.0)) continue;
+      const auto key = std::make_pair(static_cast<int>(s), v);
+      auto it = made.find(key);
+      if (it == made.end()) {
+        RobotShape padded = robot_geom.shapes[s];
+        padded.geometry = paddedGeometry(robot_geom.shapes[s], v);
+        auto proto = std::make_unique<fcl::CollisionObjectd>(padded.geometry);
+        const fcl::AABBd& box = padded.geometry->aabb_local;
+        padded.aabb_center_S = box.center();
+        padded.aabb_half_S = 0.5 * (box.max_ - box.min_);
+        it = made.emplace(key, static_cast<int>(env.padded.size())).first;
+        env.padded.push_back(std::move(padded));
+        env.padded_source.push_back(static_cast<int>(s));
+        env.padded_amount.push_back(v);
+        env.padded_prototypes.push_back(std::move(proto));
+      }
+      g.padded_of_shape[s] = it->second;
+    }
+    env.groups.push_back(std::move(g));
+  }
+}
+
 std::shared_ptr<CollisionModel::Environment> buildEnvironment(
     const robot::RobotModel& model, const CollisionSettings& settings,
     const CollisionModel::Robot& robot_geom, std::vector<EnvironmentMesh> environment) {
@@ -114,8 +228,10 @@ std::shared_ptr<CollisionModel::Environment> buildEnvironment(
     if (m.mesh.empty()) {
       throw InvalidArgument("CollisionModel: environment mesh '" + m.name + "' has no triangle");
     }
+    if (m.clearance) checkPadding(*m.clearance, "clearance of environment item '" + m.name + "'");
     auto obj = std::make_unique<fcl::CollisionObjectd>(makeBvh(m.mesh));
     obj->computeAABB();
+    env->object_padding.push_back(m.clearance.value_or(settings.padding.links));
     env->names.push_back(std::move(m.name));
     env->triangles += m.mesh.size();
     env->manager->registerObject(obj.get());
@@ -138,10 +254,39 @@ std::shared_ptr<CollisionModel::Environment> buildEnvironment(
       env->checked_shapes.push_back(static_cast<int>(s));
     }
   }
+  buildPadding(model, settings.padding, robot_geom, *env);
   return env;
 }
 
 }  // namespace
+
+std::vector<int> endEffectorLinks(const robot::RobotModel& robot) {
+  const auto& joints = robot.joints();
+  const auto& terms = robot.dofTerms();
+  const auto moves = [&](const robot::Joint& j) {
+    return j.type != robot::JointType::kFixed && !terms[static_cast<std::size_t>(j.dof)].empty();
+  };
+  std::vector<char> in(robot.links().size(), 0);
+  std::vector<int> todo{robot.tool().link};
+  in[static_cast<std::size_t>(robot.tool().link)] = 1;
+  while (!todo.empty()) {
+    const int l = todo.back();
+    todo.pop_back();
+    for (const robot::Joint& j : joints) {
+      if (moves(j) || (j.parent_link != l && j.child_link != l)) continue;
+      const int other = j.parent_link == l ? j.child_link : j.parent_link;
+      if (in[static_cast<std::size_t>(other)] == 0) {
+        in[static_cast<std::size_t>(other)] = 1;
+        todo.push_back(other);
+      }
+    }
+  }
+  std::vector<int> links;
+  for (std::size_t l = 0; l < in.size(); ++l) {
+    if (in[l] != 0) links.push_back(static_cast<int>(l));
+  }
+  return links;
+}
 
 std::filesystem::path defaultCacheDir() {
   if (const char* dir = std::getenv("PLACECOVER_CACHE_DIR"); dir != nullptr && *dir != '\0') {
@@ -196,5 +341,11 @@ const std::string& CollisionModel::environmentName(std::size_t i) const {
   return env_->names.at(i);
 }
 std::size_t CollisionModel::environmentTriangles() const { return env_->triangles; }
+const std::vector<int>& CollisionModel::endEffector() const { return env_->end_effector; }
+double CollisionModel::padding(std::size_t shape, std::size_t mesh) const {
+  const double clearance = env_->object_padding.at(mesh);
+  return env_->shape_is_tool.at(shape) != 0 ? settings_.padding.tool : clearance;
+}
+std::size_t CollisionModel::numPaddedShapes() const { return env_->padded.size(); }
 
 }  // namespace placecover::collision

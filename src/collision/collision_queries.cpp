@@ -16,6 +16,15 @@ CollisionData& CollisionData::operator=(CollisionData&& other) noexcept = defaul
 
 CollisionData::CollisionData(const CollisionModel& model) : impl_(std::make_unique<Impl>()) {
   initData(model.robotGeometry(), *impl_);
+  initPadded(model.environment(), *impl_);
+}
+
+void initPadded(const CollisionModel::Environment& env, CollisionData::Impl& data) {
+  if (data.env == &env) return;
+  data.env = &env;
+  data.padded.clear();
+  data.padded.reserve(env.padded_prototypes.size());
+  for (const auto& proto : env.padded_prototypes) data.padded.emplace_back(*proto);
 }
 
 void initData(const CollisionModel::Robot& robot, CollisionData::Impl& data) {
@@ -161,27 +170,43 @@ bool selfCollision(const CollisionModel& model, CollisionData& data,
   return false;
 }
 
-bool environmentCollision(const CollisionModel& model, CollisionData& data,
-                          const robot::RobotData& robot_data, const Eigen::Isometry3d& X_WB,
-                          CollisionReport* report) {
-  CollisionData::Impl& d = checkedData(model, data, robot_data, "environmentCollision");
+EnvironmentContact environmentContact(const CollisionModel& model, CollisionData& data,
+                                      const robot::RobotData& robot_data,
+                                      const Eigen::Isometry3d& X_WB, CollisionReport* report) {
+  CollisionData::Impl& d = checkedData(model, data, robot_data, "environmentContact");
   const CollisionModel::Environment& env = model.environment();
-  if (env.objects.empty() || env.checked_shapes.empty()) return false;
+  if (env.objects.empty() || env.checked_shapes.empty()) return EnvironmentContact::kNone;
+  initPadded(env, d);
   updatePoses(model.robotGeometry(), d, robot_data, X_WB);
   for (int s : env.checked_shapes) {
-    RobotObject& obj = d.objects[static_cast<std::size_t>(s)];
-    EnvCollide c{&d, &obj, nullptr};
-    env.manager->collide(&obj, &c, &envCollideCallback);
-    if (c.hit != nullptr) {
+    const auto su = static_cast<std::size_t>(s);
+    for (const EnvironmentGroup& g : env.groups) {
+      const int k = g.padded_of_shape[su];
+      RobotObject* obj = &d.objects[su];
+      if (k >= 0) {
+        obj = &d.padded[static_cast<std::size_t>(k)];
+        obj->setPose(d.objects[su].getTransform(), env.padded[static_cast<std::size_t>(k)]);
+      }
+      EnvCollide c{&d, obj, nullptr};
+      g.manager->collide(obj, &c, &envCollideCallback);
+      if (c.hit == nullptr) continue;
+      const double padding = k >= 0 ? env.padded_amount[static_cast<std::size_t>(k)] : 0.0;
       if (report != nullptr) {
         report->first = linkName(model, s);
         report->second = envName(env, c.hit);
         report->distance = 0.0;
+        report->padding = padding;
       }
-      return true;
+      return k >= 0 ? EnvironmentContact::kPadding : EnvironmentContact::kContact;
     }
   }
-  return false;
+  return EnvironmentContact::kNone;
+}
+
+bool environmentCollision(const CollisionModel& model, CollisionData& data,
+                          const robot::RobotData& robot_data, const Eigen::Isometry3d& X_WB,
+                          CollisionReport* report) {
+  return environmentContact(model, data, robot_data, X_WB, report) != EnvironmentContact::kNone;
 }
 
 bool environmentWithin(const CollisionModel& model, CollisionData& data,

@@ -19,6 +19,8 @@ namespace placecover::collision {
 /// One robot collision shape.
 struct RobotShape {
   int link = -1;
+  robot::ShapeType type = robot::ShapeType::kBox;  ///< what the geometry is
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< primitives: as robot::Shape::size
   Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
   Eigen::Vector3d aabb_center_S = Eigen::Vector3d::Zero();  ///< local AABB centre (shape frame)
@@ -38,6 +40,17 @@ struct CollisionModel::Robot {
   std::vector<std::pair<int, int>> checked_shapes;
 };
 
+/// Environment items of one clearance value, and the form each robot shape is checked in.
+struct EnvironmentGroup {
+  double clearance = 0.0;    ///< padding of the non-end-effector shapes against these items (m)
+  std::vector<int> objects;  ///< environment object indices
+  /// Broadphase tree over the group (null: the group is every object, use Environment::manager).
+  std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> own_manager;
+  fcl::DynamicAABBTreeCollisionManagerd* manager = nullptr;
+  /// Per robot shape: index into Environment::padded, or -1 to check the shape itself.
+  std::vector<int> padded_of_shape;
+};
+
 /// Environment objects in a broadphase tree.
 struct CollisionModel::Environment {
   std::vector<std::string> names;
@@ -45,6 +58,15 @@ struct CollisionModel::Environment {
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> manager;
   std::vector<int> checked_shapes;  ///< robot shapes checked against the environment, tool first
   std::size_t triangles = 0;
+  std::vector<double> object_padding;    ///< per object: padding of the non-end-effector shapes
+  std::vector<EnvironmentGroup> groups;  ///< by clearance, ascending; one group without padding
+  /// Padded robot shapes (link, frame and AABB as the source shape; padded geometry).
+  std::vector<RobotShape> padded;
+  std::vector<int> padded_source;     ///< robot shape each padded shape pads
+  std::vector<double> padded_amount;  ///< its padding (m)
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> padded_prototypes;
+  std::vector<int> end_effector;    ///< link indices padded by PaddingSettings::tool
+  std::vector<char> shape_is_tool;  ///< per robot shape
 };
 
 /// A robot shape object whose pose and (tight, oriented-box based) AABB are set directly.
@@ -71,6 +93,9 @@ class RobotObject : public fcl::CollisionObjectd {
 struct CollisionData::Impl {
   const CollisionModel::Robot* robot = nullptr;  ///< the geometry the objects were copied from
   std::vector<RobotObject> objects;
+  /// The environment the padded objects were copied from (null: none yet).
+  const CollisionModel::Environment* env = nullptr;
+  std::vector<RobotObject> padded;
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   fcl::DistanceRequestd distance_request;
@@ -79,6 +104,9 @@ struct CollisionData::Impl {
 
 /// Points @p data at @p robot and copies the prototype objects.
 void initData(const CollisionModel::Robot& robot, CollisionData::Impl& data);
+
+/// Points @p data's padded objects at @p env (copies its padded prototypes when it changed).
+void initPadded(const CollisionModel::Environment& env, CollisionData::Impl& data);
 
 /// Sets every robot object's pose to X_QB * X_BL * X_LS (Q = query frame).
 void updatePoses(const CollisionModel::Robot& robot, CollisionData::Impl& data,

@@ -109,9 +109,15 @@ Validity StateValidator::check(ValidatorData& data, const Eigen::VectorXd& q,
       collision::selfCollision(*collision_, data.collision, data.robot, report)) {
     return Validity::kSelfCollision;
   }
-  if (settings_.check_environment &&
-      collision::environmentCollision(*collision_, data.collision, data.robot, X_WB, report)) {
-    return Validity::kEnvironmentCollision;
+  if (settings_.check_environment) {
+    switch (collision::environmentContact(*collision_, data.collision, data.robot, X_WB, report)) {
+      case collision::EnvironmentContact::kNone:
+        break;
+      case collision::EnvironmentContact::kContact:
+        return Validity::kEnvironmentCollision;
+      case collision::EnvironmentContact::kPadding:
+        return Validity::kClearance;
+    }
   }
   if (settings_.check_environment && settings_.environment_clearance > 0.0 &&
       collision::environmentWithin(*collision_, data.collision, data.robot, X_WB,

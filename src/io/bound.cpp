@@ -46,6 +46,19 @@ std::uint64_t relationKey(const PreparedScenario& p, const placement::VerifySett
   h.value(task.normal_tolerance);
   h.value(task.standoff);
   if (task.clearance > 0.0) h.value(task.clearance);  // keeps the keys of clearance-0 caches
+  if (task.tool_clearance > 0.0) {
+    h.str("tool_clearance");
+    h.value(task.tool_clearance);
+  }
+  if (task.clearance_exempt_links) {
+    h.str("clearance_exempt_links");
+    for (const auto& name : *task.clearance_exempt_links) h.str(name);
+  }
+  // Padding version 2: the end effector is exempt from task.clearance (it was padded before).
+  if (task.clearance > 0.0) h.str("padding-2");
+  for (const auto& e : p.scenario.environment) {
+    if (e.clearance) h.value(*e.clearance);
+  }
   h.value(vs.reach_dilation);
   h.value(vs.ik.max_attempts);
   h.value(vs.ik.max_iterations);

@@ -9,7 +9,16 @@ namespace placecover::io {
 
 namespace {
 nlohmann::json valueJson(const pipeline::SettingRef& ref) {
-  return std::visit([](auto* p) { return nlohmann::json(*p); }, ref);
+  return std::visit(
+      [](auto* p) {
+        using T = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, pipeline::NameList>) {
+          return *p ? nlohmann::json(**p) : nlohmann::json(nullptr);
+        } else {
+          return nlohmann::json(*p);
+        }
+      },
+      ref);
 }
 
 // Reads @p v into @p ref; returns the problem or "".
@@ -26,6 +35,18 @@ std::string readValue(const nlohmann::json& v, const pipeline::Setting& s) {
         } else if constexpr (std::is_same_v<T, double>) {
           if (!v.is_number() || !std::isfinite(v.get<double>())) return "expected a finite number";
           *p = v.get<double>();
+        } else if constexpr (std::is_same_v<T, pipeline::NameList>) {
+          if (v.is_null()) {
+            p->reset();
+            return "";
+          }
+          if (!v.is_array()) return "expected a list of names or null";
+          std::vector<std::string> names;
+          for (const auto& e : v) {
+            if (!e.is_string()) return "expected a list of names or null";
+            names.push_back(e.get<std::string>());
+          }
+          *p = std::move(names);
         } else if constexpr (std::is_same_v<T, int>) {
           if (!v.is_number_integer() || v.get<std::int64_t>() < std::numeric_limits<int>::min() ||
               v.get<std::int64_t>() > std::numeric_limits<int>::max()) {

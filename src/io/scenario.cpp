@@ -107,16 +107,36 @@ geometry::TriangleMesh readShape(const YamlNode& n, bool allow_rectangle) {
   return mesh;
 }
 
+// "-1.000000" as before for ordinary values, "1e-07" for tiny or huge ones.
+std::string gotText(double v) {
+  const double a = std::abs(v);
+  if (a == 0.0 || (a >= 1e-4 && a < 1e15)) return std::to_string(v);
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
 void readEnvironment(const YamlNode& root, Scenario& s) {
   if (!root.has("environment")) return;
   const YamlNode env = root["environment"];
   if (!env.isSequence()) env.fail("expected a list");
   for (std::size_t i = 0; i < env.size(); ++i) {
     const YamlNode e = env.at(i);
-    e.allowOnly({"name", "box", "mesh", "scale", "xyz", "rpy"});
+    e.allowOnly({"name", "box", "mesh", "scale", "xyz", "rpy", "clearance"});
     collision::EnvironmentMesh m;
     m.name = e.getString("name", "environment_" + std::to_string(i));
     m.mesh = readShape(e, false);
+    if (e.has("clearance")) {
+      const YamlNode c = e["clearance"];
+      const double v = c.asDouble();
+      if (!(v >= 0.0 && v <= limits::kMaxClearance)) {
+        std::ostringstream what;
+        what << "must be in [0, " << limits::kMaxClearance << "] (docs/limits.md), got "
+             << gotText(v);
+        c.fail(what.str());
+      }
+      m.clearance = v;
+    }
     s.environment.push_back(std::move(m));
   }
 }
@@ -200,15 +220,6 @@ void readPlacements(const YamlNode& root, Scenario& s) {
   }
 }
 
-// "-1.000000" as before for ordinary values, "1e-07" for tiny or huge ones.
-std::string gotText(double v) {
-  const double a = std::abs(v);
-  if (a == 0.0 || (a >= 1e-4 && a < 1e15)) return std::to_string(v);
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 // One setting from its YAML key, checked against its row of the settings table.
 void readSetting(const YamlNode& section, const pipeline::Setting& s) {
   const YamlNode v = section[std::string(s.info->key)];
@@ -235,6 +246,8 @@ void readSetting(const YamlNode& section, const pipeline::Setting& s) {
         } else if constexpr (std::is_same_v<T, int>) {
           *p = v.asInt();
           range(*p, std::to_string(*p));
+        } else if constexpr (std::is_same_v<T, pipeline::NameList>) {
+          *p = v.asStringList();
         } else {
           *p = v.asUint64();
           range(static_cast<double>(*p), std::to_string(*p));
@@ -301,6 +314,15 @@ void readSettings(const YamlNode& root, Scenario& s) {
   rs.directions = c.map.directions;
   rs.seed = c.map.seed;
   s.clearance_given = root.has("task") && root["task"].has("clearance");
+  if (s.task.clearance_exempt_links) {
+    const YamlNode list = root["task"]["clearance_exempt_links"];
+    for (std::size_t i = 0; i < s.task.clearance_exempt_links->size(); ++i) {
+      const std::string& link = (*s.task.clearance_exempt_links)[i];
+      if (s.robot->linkIndex(link) < 0) {
+        list.at(i).fail("robot '" + s.robot->name() + "' has no link '" + link + "'");
+      }
+    }
+  }
   if (root.has("reachability")) {
     const YamlNode r = root["reachability"];
     if (r.has("path")) {

@@ -37,6 +37,19 @@ placement::VerifiedPlanSettings verifiedSettings(const AlgorithmConfig& al) {
   return vs;
 }
 
+collision::PaddingSettings paddingOf(const coverage::TaskSettings& task) {
+  collision::PaddingSettings pad;
+  pad.links = task.clearance;
+  pad.tool = task.tool_clearance;
+  pad.tool_links = task.clearance_exempt_links;
+  return pad;
+}
+
+bool sameWorldTask(const coverage::TaskSettings& a, const coverage::TaskSettings& b) {
+  return a.clearance == b.clearance && a.tool_clearance == b.tool_clearance &&
+         a.clearance_exempt_links == b.clearance_exempt_links;
+}
+
 PreparedProblem prepareWorld(std::shared_ptr<const robot::RobotModel> robot,
                              std::vector<collision::EnvironmentMesh> environment,
                              const std::vector<Eigen::Isometry3d>& poses,
@@ -44,10 +57,11 @@ PreparedProblem prepareWorld(std::shared_ptr<const robot::RobotModel> robot,
   if (!robot) throw InvalidArgument("prepareWorld: expected a robot, got none");
   PreparedProblem p;
   p.robot = std::move(robot);
-  p.collision = std::make_shared<const collision::CollisionModel>(p.robot, std::move(environment));
-  constraints::ValidatorSettings vs;
-  vs.environment_clearance = task.clearance;
-  p.validator = std::make_shared<const constraints::StateValidator>(p.robot, p.collision, vs);
+  collision::CollisionSettings cs;
+  cs.padding = paddingOf(task);
+  p.collision = std::make_shared<const collision::CollisionModel>(p.robot, std::move(environment),
+                                                                  std::move(cs));
+  p.validator = std::make_shared<const constraints::StateValidator>(p.robot, p.collision);
   p.candidates_total = poses.size();
   p.G = placement::filterByTransport(*p.validator, poses);
   return p;

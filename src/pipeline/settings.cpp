@@ -27,6 +27,9 @@ constexpr SettingInfo limited(std::string_view section, std::string_view key, st
 constexpr SettingInfo flag(std::string_view section, std::string_view key, std::string_view doc) {
   return {section, key, "", doc, -kInf, kInf, false, false, "", false};
 }
+constexpr SettingInfo names(std::string_view section, std::string_view key, std::string_view doc) {
+  return {section, key, "", doc, -kInf, kInf, false, false, "", false};
+}
 constexpr SettingInfo name(std::string_view key, std::string_view doc, std::string_view choices) {
   return {"algorithm", key, "", doc, -kInf, kInf, false, false, choices, false};
 }
@@ -38,8 +41,14 @@ const SettingInfo kRows[] = {
     num("task", "normal_tolerance", "rad", "tool axis vs. the inward surface normal", 0,
         std::numbers::pi, true),
     num("task", "standoff", "m", "tool focus = tool origin + standoff * tool axis", 0, kInf),
-    num("task", "clearance", "m",
-        "distance the robot keeps from the environment (mode best 0.01, paper 0)", 0, kInf),
+    limited("task", "clearance", "m",
+            "distance the robot outside the end effector keeps from the environment (mode best "
+            "0.01, paper 0)",
+            0, limits::kMaxClearance),
+    limited("task", "tool_clearance", "m", "distance the end effector keeps from the environment",
+            0, limits::kMaxClearance),
+    names("task", "clearance_exempt_links",
+          "the end effector: links exempt from clearance (unset: the tool link's rigid body)"),
     name("mode", "paper (the published method bit for bit) | best", "paper|best"),
     limited("algorithm", "target_points", "", "|T|: points sampled on the target surfaces", 1,
             limits::kMaxTargetPoints),
@@ -105,6 +114,8 @@ std::vector<Setting> settingsOf(PlannerConfig& c) {
       &t.normal_tolerance,
       &t.standoff,
       &t.clearance,
+      &t.tool_clearance,
+      &t.clearance_exempt_links,
       &a.mode,
       &a.target_points,
       &a.lambda,
@@ -180,6 +191,11 @@ std::string valueText(const Setting& s) {
           return *p ? "true" : "false";
         } else if constexpr (std::is_same_v<T, double>) {
           return number(*p);
+        } else if constexpr (std::is_same_v<T, NameList>) {
+          if (!*p) return "unset";
+          std::string out = "[";
+          for (const std::string& n : **p) out += (out.size() > 1 ? ", " : "") + n;
+          return out + "]";
         } else {
           return std::to_string(*p);
         }

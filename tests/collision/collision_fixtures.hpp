@@ -10,6 +10,8 @@
 #include <string>
 
 #include "../support/test_robots.hpp"
+#include "placecover/collision/collision_model.hpp"
+#include "placecover/geometry/mesh.hpp"
 #include "placecover/robot/robot_model.hpp"
 #include "placecover/robot/urdf_loader.hpp"
 
@@ -23,6 +25,73 @@ namespace placecover::testing {
       GTEST_SKIP() << "models dir missing";                                              \
     }                                                                                    \
   } while (false)
+
+/// Collision settings without ACM sampling or cache (fast, deterministic).
+inline collision::CollisionSettings noSampling() {
+  collision::CollisionSettings s;
+  s.acm_samples = 0;
+  s.use_cache = false;
+  return s;
+}
+
+/// A box mesh of full extents @p size, centred at @p X_WC (world frame).
+inline collision::EnvironmentMesh boxAt(const std::string& name, const Eigen::Vector3d& size,
+                                        const Eigen::Isometry3d& X_WC) {
+  collision::EnvironmentMesh m{name, geometry::makeBox(size)};
+  m.mesh.transform(X_WC);
+  return m;
+}
+
+inline Eigen::Isometry3d translation(double x, double y, double z) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(x, y, z);
+  return X;
+}
+
+inline Eigen::VectorXd q2(double a, double b) {
+  Eigen::VectorXd q(2);
+  q << a, b;
+  return q;
+}
+
+/// ASCII STL text of @p mesh.
+inline std::string asciiStl(const geometry::TriangleMesh& mesh) {
+  std::string s = "solid m\n";
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    s += " facet normal 0 0 0\n  outer loop\n";
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& v = mesh.vertices[static_cast<std::size_t>(t[k])];
+      s += "   vertex " + std::to_string(v.x()) + " " + std::to_string(v.y()) + " " +
+           std::to_string(v.z()) + "\n";
+    }
+    s += "  endloop\n endfacet\n";
+  }
+  return s + "endsolid m\n";
+}
+
+/// ASCII STL text of a box with half extents (hx, hy, hz) centred at the origin.
+inline std::string asciiStlBox(double hx, double hy, double hz) {
+  return asciiStl(geometry::makeBox({2 * hx, 2 * hy, 2 * hz}));
+}
+
+/// OBJ text of @p mesh.
+inline std::string obj(const geometry::TriangleMesh& mesh) {
+  std::string s = "# mesh\n";
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    s += "v " + std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) +
+         "\n";
+  }
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    s += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " +
+         std::to_string(t[2] + 1) + "\n";
+  }
+  return s;
+}
+
+/// OBJ text of a box with half extents (hx, hy, hz) centred at the origin.
+inline std::string objBox(double hx, double hy, double hz) {
+  return obj(geometry::makeBox({2 * hx, 2 * hy, 2 * hz}));
+}
 
 /// The SRDF "ready" state of the Panda arm (panda.srdf group_state "ready").
 inline Eigen::VectorXd pandaReady() {

@@ -16,36 +16,15 @@
 namespace placecover::collision {
 namespace {
 
+using testing::asciiStlBox;
+using testing::boxAt;
 using testing::columnArm;
 using testing::loadPanda;
+using testing::noSampling;
+using testing::objBox;
 using testing::pandaReady;
-
-CollisionSettings noSampling() {
-  CollisionSettings s;
-  s.acm_samples = 0;
-  s.use_cache = false;
-  return s;
-}
-
-/// A box mesh of full extents @p size, centred at @p X_WC (world frame).
-EnvironmentMesh boxAt(const std::string& name, const Eigen::Vector3d& size,
-                      const Eigen::Isometry3d& X_WC) {
-  EnvironmentMesh m{name, geometry::makeBox(size)};
-  m.mesh.transform(X_WC);
-  return m;
-}
-
-Eigen::Isometry3d translation(double x, double y, double z) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
-
-Eigen::VectorXd q2(double a, double b) {
-  Eigen::VectorXd q(2);
-  q << a, b;
-  return q;
-}
+using testing::q2;
+using testing::translation;
 
 TEST(SelfCollision, PandaSrdfStatesAreFreeAndFoldedArmCollides) {
   PLACECOVER_REQUIRE_MODELS();
@@ -161,35 +140,6 @@ TEST(EnvironmentDistance, ColumnArmDistanceToABoxIsExact) {
   CollisionData empty_data(empty);
   EXPECT_TRUE(
       std::isinf(environmentDistance(empty, empty_data, rd, Eigen::Isometry3d::Identity())));
-}
-
-std::string asciiStlBox(double hx, double hy, double hz) {
-  const geometry::TriangleMesh box = geometry::makeBox({2 * hx, 2 * hy, 2 * hz});
-  std::string s = "solid box\n";
-  for (const Eigen::Vector3i& t : box.triangles) {
-    s += " facet normal 0 0 0\n  outer loop\n";
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d& v = box.vertices[static_cast<std::size_t>(t[k])];
-      s += "   vertex " + std::to_string(v.x()) + " " + std::to_string(v.y()) + " " +
-           std::to_string(v.z()) + "\n";
-    }
-    s += "  endloop\n endfacet\n";
-  }
-  return s + "endsolid box\n";
-}
-
-std::string objBox(double hx, double hy, double hz) {
-  const geometry::TriangleMesh box = geometry::makeBox({2 * hx, 2 * hy, 2 * hz});
-  std::string s = "# box\n";
-  for (const Eigen::Vector3d& v : box.vertices) {
-    s += "v " + std::to_string(v.x()) + " " + std::to_string(v.y()) + " " + std::to_string(v.z()) +
-         "\n";
-  }
-  for (const Eigen::Vector3i& t : box.triangles) {
-    s += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " +
-         std::to_string(t[2] + 1) + "\n";
-  }
-  return s;
 }
 
 TEST(EnvironmentCollision, LoadedStlMeshIsAnObstacle) {

@@ -134,7 +134,7 @@ TEST(ScenarioErrors, BadScenariosNameTheProblem) {
             ": key 'task.coverage_radius': must be > 0, got -1.000000");
   EXPECT_EQ(err("d2.yaml", base + "targets: [{rectangle: {size: [1, 1]}}]\n"
                                   "task: {clearance: -0.01}\n"),
-            ": key 'task.clearance': must be >= 0, got -0.010000");
+            ": key 'task.clearance': must be in [0, 10] (docs/limits.md), got -0.010000");
   EXPECT_EQ(err("d3.yaml", base + "targets: [{rectangle: {size: [1, 1]}}]\n"
                                   "task: {clearance: .nan}\n"),
             ": key 'task.clearance': expected a finite number, got '.nan'");

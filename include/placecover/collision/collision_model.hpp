@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,31 @@
 #include "placecover/robot/robot_model.hpp"
 
 namespace placecover::collision {
+
+/// Clearance to the environment kept by padding the robot geometry once, when the model is built
+/// (MoveIt's link padding): a padded shape contains every point within its padding of the
+/// original shape, so a contact-free padded shape is at least that far from the environment
+/// and every check stays one contact query. Boxes grow by 2 x padding per extent, spheres and
+/// cylinders by the padding in radius (cylinders also 2 x padding in length), meshes become the
+/// padded convex hull of their vertices (geometry::paddedConvexHull, a solid). Self-collision
+/// and the distance queries use the unpadded geometry. 0 everywhere (default): no padded shape.
+struct PaddingSettings {
+  /// m, finite, >= 0 (scenario `task.clearance`): padding of every robot shape outside the end
+  /// effector; an EnvironmentMesh::clearance replaces it against that item.
+  double links = 0.0;
+  /// m, finite, >= 0 (scenario `task.tool_clearance`): padding of the end effector's shapes
+  /// against every environment item.
+  double tool = 0.0;
+  /// The end effector (scenario `task.clearance_exempt_links`): link names whose shapes get
+  /// `tool` instead of `links`. Unset: endEffectorLinks(), the rigid body of the tool link.
+  std::optional<std::vector<std::string>> tool_links;
+};
+
+/// The links rigidly attached to the robot's tool link (itself included, and so the robot
+/// config's tool.geometry, a shape of that link): the links reached from it through joints no
+/// planning joint moves (fixed joints, and locked joints or couplings without planning terms),
+/// in either direction, stopping at the nearest moving joint. Sorted link indices.
+std::vector<int> endEffectorLinks(const robot::RobotModel& robot);
 
 /// Settings of a CollisionModel (plain data; defaults as documented).
 struct CollisionSettings {
@@ -39,12 +65,17 @@ struct CollisionSettings {
   std::vector<std::pair<std::string, std::string>> allowed_pairs;
   /// Links never checked against the environment (e.g. wheels standing on a floor mesh).
   std::vector<std::string> environment_ignored_links;
+  /// Environment clearance by padding (none by default).
+  PaddingSettings padding;
 };
 
 /// A named environment mesh in the WORLD frame (m).
 struct EnvironmentMesh {
   std::string name;             ///< reported by collision queries
   geometry::TriangleMesh mesh;  ///< world frame (m)
+  /// m, finite, >= 0 (scenario item `clearance`): replaces PaddingSettings::links against this
+  /// item (the end effector keeps PaddingSettings::tool). Unset: PaddingSettings::links.
+  std::optional<double> clearance{};
 };
 
 /// How the ACM was obtained (for logs and tests).
@@ -68,9 +99,11 @@ class CollisionModel {
  public:
   /// Builds robot shapes (box, cylinder along local z, sphere, meshes loaded with
   /// geometry::loadMesh and turned into OBBRSS BVHs), environment BVHs in a dynamic AABB tree, and
-  /// the ACM (adjacent, fixed-rigid, static, SRDF, user, optional default, sampled pairs).
-  /// @throws InvalidArgument for a null robot, an empty environment mesh or an unknown link name
-  /// in the settings; ParseError from mesh loading.
+  /// the ACM (adjacent, fixed-rigid, static, SRDF, user, optional default, sampled pairs), and
+  /// the padded shapes of CollisionSettings::padding.
+  /// @throws InvalidArgument for a null robot, an empty environment mesh, an unknown link name
+  /// in the settings or a negative or non-finite padding or clearance; ParseError from mesh
+  /// loading.
   CollisionModel(std::shared_ptr<const robot::RobotModel> robot,
                  std::vector<EnvironmentMesh> environment = {}, CollisionSettings settings = {});
   ~CollisionModel();
@@ -108,6 +141,12 @@ class CollisionModel {
   const std::string& environmentName(std::size_t i) const;
   /// Total environment triangles.
   std::size_t environmentTriangles() const;
+  /// Link indices of the end effector (padded by PaddingSettings::tool), sorted.
+  const std::vector<int>& endEffector() const;
+  /// Padding (m) of robot shape @p shape against environment mesh @p mesh (0: unpadded).
+  double padding(std::size_t shape, std::size_t mesh) const;
+  /// Padded shapes built (one per robot shape and distinct padding value > 0).
+  std::size_t numPaddedShapes() const;
 
   /// FCL robot geometry and ACM (defined in src/collision; shared by withEnvironment models).
   struct Robot;

@@ -22,7 +22,9 @@ enum class Validity {
   kEnvironmentCollision,  ///< a robot link intersects the environment
   kUnstable,              ///< COM projection outside the shrunk support polygon
   kOrientation,           ///< tool axis outside the orientation cone
-  kClearance,             ///< a robot link is closer than the clearance to the environment
+  /// a robot link is closer than the clearance to the environment (its padded shape touches,
+  /// or the exact check of environment_clearance failed)
+  kClearance,
 };
 
 /// Lower-case name of @p v ("valid", "joint limits", "self collision", ...).
@@ -43,9 +45,10 @@ struct ValidatorSettings {
   bool check_self = true;          ///< self-collision (needs a CollisionModel)
   bool check_environment = true;   ///< environment collision (needs a CollisionModel)
   bool check_stability = true;     ///< skipped without a support polygon or mass
-  /// m, finite, >= 0 (scenario `task.clearance`): with check_environment, every robot shape
-  /// checked against the environment must be at least this far from it. 0 (default): contact
-  /// only, no distance query.
+  /// m, finite, >= 0: with check_environment, every unpadded robot shape checked against the
+  /// environment must be at least this far from it, checked exactly by FCL distance queries
+  /// (slow: the planner keeps `task.clearance` by padding the collision model instead,
+  /// collision::PaddingSettings, and leaves this 0). 0 (default): no distance query.
   double environment_clearance = 0.0;
   OrientationConstraint orientation;  ///< task orientation (off by default)
 };

@@ -41,6 +41,9 @@ inline constexpr double kMinResolution = 1e-3;
 inline constexpr double kMinCheckStep = 1e-4;
 /// Largest magnitude of a URDF joint limit (rad or m).
 inline constexpr double kMaxJointLimit = 1e4;
+/// Largest clearance (task.clearance, task.tool_clearance, an environment item's clearance), m:
+/// the robot geometry is padded by it.
+inline constexpr double kMaxClearance = 10.0;
 /// The thread cap is the larger of this and 4 x the hardware threads.
 inline constexpr int kMinThreadCap = 256;
 

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "placecover/constraints/state_validator.hpp"
@@ -29,9 +31,15 @@ struct TaskSettings {
   double coverage_radius = 0.1;    ///< delta (m): a point is covered when the tool focus is closer
   double normal_tolerance = 0.35;  ///< rad: tool axis vs. the inward surface normal
   double standoff = 0.0;           ///< m: tool focus = tool origin + standoff * tool axis
-  /// m: minimum distance of the robot (and tool geometry) to the environment in every checked
-  /// configuration (the state validator's environment_clearance); 0: contact only
+  /// m: minimum distance of every robot link outside the end effector to the environment in
+  /// every checked configuration, kept by padding the collision model
+  /// (collision::PaddingSettings::links); 0: contact only
   double clearance = 0.0;
+  /// m: the same for the end effector (collision::PaddingSettings::tool); 0: contact only
+  double tool_clearance = 0.0;
+  /// The end-effector links (exempt from `clearance`, padded by `tool_clearance`); unset: the
+  /// rigid body of the tool link (collision::endEffectorLinks).
+  std::optional<std::vector<std::string>> clearance_exempt_links{};
 };
 
 /// A guard: a configuration whose tool focus covers some target points.

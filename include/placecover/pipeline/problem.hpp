@@ -40,7 +40,16 @@ struct PreparedProblem {
   std::shared_ptr<const reachability::ReachabilityMap> map;
 };
 
-/// Builds the collision model and the state validator (with @p task's clearance) and keeps the
+/// The collision model's padding for @p task: clearance for the links, tool_clearance for the
+/// end effector (clearance_exempt_links, unset: the tool link's rigid body).
+collision::PaddingSettings paddingOf(const coverage::TaskSettings& task);
+
+/// True when @p a and @p b build the same world (the same clearance settings), so a prepared
+/// problem of one serves the other.
+bool sameWorldTask(const coverage::TaskSettings& a, const coverage::TaskSettings& b);
+
+/// Builds the collision model (padded by @p task's clearances, paddingOf) and the state
+/// validator and keeps the
 /// @p poses where the robot in its transport configuration is valid. Targets and map stay unset.
 PreparedProblem prepareWorld(std::shared_ptr<const robot::RobotModel> robot,
                              std::vector<collision::EnvironmentMesh> environment,

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -15,8 +16,11 @@
 
 namespace placecover::pipeline {
 
+/// A list of names that may be unset (unset: a documented default rule).
+using NameList = std::optional<std::vector<std::string>>;
+
 /// Where a setting lives.
-using SettingRef = std::variant<int*, std::uint64_t*, double*, bool*, std::string*>;
+using SettingRef = std::variant<int*, std::uint64_t*, double*, bool*, std::string*, NameList*>;
 
 /// One row of the table.
 struct SettingInfo {
@@ -50,7 +54,7 @@ std::vector<std::string> allowedNames(const SettingInfo& info);
 /// "must be in [1, 1000] (docs/limits.md)").
 std::string checkRange(const SettingInfo& info, double value);
 
-/// The setting's value as text ("0.05", "true", "lazy").
+/// The setting's value as text ("0.05", "true", "lazy", "[hand_r, tcp_r]", "unset").
 std::string valueText(const Setting& setting);
 
 }  // namespace placecover::pipeline

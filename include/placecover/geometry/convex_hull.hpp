@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// Convex hulls (Qhull) and padded convex hulls: the outer bounds the collision layer uses to
+/// keep a clearance with one contact check instead of a distance query.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "placecover/geometry/mesh.hpp"
+
+namespace placecover::geometry {
+
+/// The convex hull of @p points as a closed triangle mesh, triangles counter-clockwise seen from
+/// outside. Flat or collinear input (no volume) is joggled by Qhull (option QJ) into a hull of
+/// tiny thickness.
+/// @throws InvalidArgument for fewer than 4 points or a non-finite coordinate, Error when Qhull
+/// fails (the message carries Qhull's).
+TriangleMesh convexHull(const std::vector<Eigen::Vector3d>& points);
+
+/// A convex polytope that contains every point within @p padding (m, >= 0) of the convex hull of
+/// @p points: each facet plane of the hull is moved out by @p padding (its offset recomputed
+/// from the points themselves, so Qhull's merge tolerances cannot shrink it) and the polytope
+/// is the intersection of those half-spaces. Its distance to every input point is >= padding,
+/// and so is the distance of its surface to the hull of a mesh with those vertices; at an acute
+/// edge or corner it reaches further out than padding (conservative). Triangles
+/// counter-clockwise seen from outside.
+/// @throws InvalidArgument for a negative or non-finite padding and as convexHull
+TriangleMesh paddedConvexHull(const std::vector<Eigen::Vector3d>& points, double padding);
+
+}  // namespace placecover::geometry
