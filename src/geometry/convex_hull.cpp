@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "placecover/core/error.hpp"
@@ -81,11 +82,13 @@ void checkPoints(const std::vector<Eigen::Vector3d>& points, const char* functio
   }
 }
 
-/// Hull facets of @p points, joggled (QJ) when the exact hull fails (flat input).
-std::vector<Facet> hullFacets(const std::vector<Eigen::Vector3d>& points, bool triangulated) {
+/// Hull facets of @p points, joggled (QJ) when the exact hull fails (flat input). @p options:
+/// Qhull's ("Qt": triangulated; "C-n": facets merged whose centrums are within n).
+std::vector<Facet> hullFacets(const std::vector<Eigen::Vector3d>& points,
+                              const std::string& options) {
   std::vector<Facet> facets;
   std::string message;
-  if (runQhull(points, triangulated ? "Qt" : "", facets, message)) return facets;
+  if (runQhull(points, options.c_str(), facets, message)) return facets;
   if (runQhull(points, "QJ", facets, message)) return facets;
   throw Error("convexHull: Qhull failed on " + std::to_string(points.size()) +
               " points: " + message);
@@ -95,7 +98,7 @@ std::vector<Facet> hullFacets(const std::vector<Eigen::Vector3d>& points, bool t
 
 TriangleMesh convexHull(const std::vector<Eigen::Vector3d>& points) {
   checkPoints(points, "convexHull");
-  const std::vector<Facet> facets = hullFacets(points, true);
+  const std::vector<Facet> facets = hullFacets(points, "Qt");
   TriangleMesh mesh;
   std::vector<int> index(points.size(), -1);
   for (const Facet& f : facets) {
@@ -133,7 +136,14 @@ TriangleMesh paddedConvexHull(const std::vector<Eigen::Vector3d>& points, double
   // margin keeps the rounding of the dual hulls below inside the guarantee).
   const double pad = padding * (1.0 + 1e-9) + 1e-12;
   std::vector<Eigen::Vector3d> dual;
-  for (const Facet& f : hullFacets(points, false)) {
+  // Planes of the hull with facets merged within a tenth of the padding (Qhull C-n): a fine
+  // mesh's hull has a plane per triangle pair (600 on a Fetch arm link), the merged one about
+  // 100, whose polytope (offsets recomputed below, so it still holds every point) reaches at most
+  // about 0.8 x padding further than the exact one (docs/scenario-format.md "Clearance").
+  std::ostringstream merge;
+  merge.precision(17);
+  merge << "C-" << 0.1 * padding;
+  for (const Facet& f : hullFacets(points, merge.str())) {
     const Eigen::Vector3d n = f.normal.normalized();
     double h = -std::numeric_limits<double>::infinity();
     for (const Eigen::Vector3d& p : points) h = std::max(h, n.dot(p - c));
@@ -142,7 +152,7 @@ TriangleMesh paddedConvexHull(const std::vector<Eigen::Vector3d>& points, double
   // Polar duality: the facets of the hull of the points n / h are the vertices of the
   // intersection of the half-spaces (c is strictly inside it: every h + pad > 0).
   std::vector<Eigen::Vector3d> corners;
-  for (const Facet& f : hullFacets(dual, false)) {
+  for (const Facet& f : hullFacets(dual, "")) {
     if (!(f.offset < 0.0)) continue;  // cannot happen for a bounded intersection around c
     corners.push_back(c + f.normal / -f.offset);
   }

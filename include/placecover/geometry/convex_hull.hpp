@@ -18,9 +18,10 @@ namespace placecover::geometry {
 TriangleMesh convexHull(const std::vector<Eigen::Vector3d>& points);
 
 /// A convex polytope that contains every point within @p padding (m, >= 0) of the convex hull of
-/// @p points: each facet plane of the hull is moved out by @p padding (its offset recomputed
-/// from the points themselves, so Qhull's merge tolerances cannot shrink it) and the polytope
-/// is the intersection of those half-spaces. Its distance to every input point is >= padding,
+/// @p points: the planes of the hull, with facets merged whose centrums lie within a tenth of
+/// the padding (Qhull C-n: a fine mesh has hundreds of planes, the merged hull about a hundred),
+/// are each moved out by @p padding (offsets recomputed from the points themselves, so the
+/// merging cannot shrink it) and the polytope is the intersection of those half-spaces. Its distance to every input point is >= padding,
 /// and so is the distance of its surface to the hull of a mesh with those vertices; at an acute
 /// edge or corner it reaches further out than padding (conservative). Triangles
 /// counter-clockwise seen from outside.
