@@ -2,7 +2,6 @@
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/math/bv/OBBRSS.h>
@@ -112,18 +111,23 @@ std::shared_ptr<CollisionModel::Robot> buildRobot(const robot::RobotModel& model
   return geom;
 }
 
-std::shared_ptr<fcl::CollisionGeometryd> convexOf(const geometry::TriangleMesh& hull) {
-  auto vertices =
-      std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(), hull.vertices.end());
-  auto faces = std::make_shared<std::vector<int>>();
-  faces->reserve(hull.triangles.size() * 4);
-  for (const Eigen::Vector3i& t : hull.triangles)
-    faces->insert(faces->end(), {3, t[0], t[1], t[2]});
-  return std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles.size()), faces);
+std::vector<Eigen::Vector4d> planesOf(const geometry::TriangleMesh& hull) {
+  std::vector<Eigen::Vector4d> planes;
+  for (const Eigen::Vector3i& t : hull.triangles) {
+    const Eigen::Vector3d& a = hull.vertices[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d n = (hull.vertices[static_cast<std::size_t>(t[1])] - a)
+                                  .cross(hull.vertices[static_cast<std::size_t>(t[2])] - a)
+                                  .normalized();
+    planes.emplace_back(n.x(), n.y(), n.z(), n.dot(a));
+  }
+  return planes;
 }
 
-// The shape grown by @p pad (m, > 0): it contains every point within pad of the shape.
-std::shared_ptr<fcl::CollisionGeometryd> paddedGeometry(const RobotShape& shape, double pad) {
+// The shape grown by @p pad (m, > 0): it contains every point within pad of the shape. A mesh
+// becomes its padded convex hull as a triangle surface (BVH-BVH queries are much cheaper than
+// FCL's convex-vs-triangle GJK) with the hull's planes for the containment test.
+std::shared_ptr<fcl::CollisionGeometryd> paddedGeometry(const RobotShape& shape, double pad,
+                                                        std::vector<Eigen::Vector4d>& planes) {
   switch (shape.type) {
     case robot::ShapeType::kBox:
       return std::make_shared<fcl::Boxd>(shape.size.x() + 2.0 * pad, shape.size.y() + 2.0 * pad,
@@ -135,7 +139,9 @@ std::shared_ptr<fcl::CollisionGeometryd> paddedGeometry(const RobotShape& shape,
     case robot::ShapeType::kMesh: {
       const auto& bvh = static_cast<const Bvh&>(*shape.geometry);
       std::vector<Eigen::Vector3d> points(bvh.vertices, bvh.vertices + bvh.num_vertices);
-      return convexOf(geometry::paddedConvexHull(points, pad));
+      const geometry::TriangleMesh hull = geometry::paddedConvexHull(points, pad);
+      planes = planesOf(hull);
+      return makeBvh(hull);
     }
   }
   throw InvalidArgument("CollisionModel: unknown shape type");
@@ -202,7 +208,7 @@ void buildPadding(const robot::RobotModel& model, const PaddingSettings& pad,
       auto it = made.find(key);
       if (it == made.end()) {
         RobotShape padded = robot_geom.shapes[s];
-        padded.geometry = paddedGeometry(robot_geom.shapes[s], v);
+        padded.geometry = paddedGeometry(robot_geom.shapes[s], v, padded.planes);
         auto proto = std::make_unique<fcl::CollisionObjectd>(padded.geometry);
         const fcl::AABBd& box = padded.geometry->aabb_local;
         padded.aabb_center_S = box.center();

@@ -97,14 +97,44 @@ struct EnvCollide {
   CollisionData::Impl* data = nullptr;
   const fcl::CollisionObjectd* robot = nullptr;
   const fcl::CollisionObjectd* hit = nullptr;
+  const RobotShape* padded = nullptr;  ///< a padded hull (planes set) checked as a surface
 };
+
+// True when a vertex of @p env lies inside the padded hull @p robot (planes of @p shape): a part
+// of an environment object inside the hull touches no hull triangle. Only an object whose
+// bounding box lies inside the hull's can be inside it (a rare, small object: its vertices are
+// few).
+bool insidePaddedHull(const fcl::CollisionObjectd& robot, const RobotShape& shape,
+                      const fcl::CollisionObjectd& env) {
+  const fcl::AABBd& a = env.getAABB();
+  const fcl::AABBd& b = robot.getAABB();
+  if (!((a.min_.array() >= b.min_.array()).all() && (a.max_.array() <= b.max_.array()).all())) {
+    return false;
+  }
+  const auto* bvh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(env.collisionGeometry().get());
+  if (bvh == nullptr) return false;
+  const Eigen::Isometry3d X_SE(robot.getTransform().inverse() * env.getTransform());
+  for (int v = 0; v < bvh->num_vertices; ++v) {
+    const Eigen::Vector3d p = X_SE * bvh->vertices[v];
+    if (std::all_of(shape.planes.begin(), shape.planes.end(), [&](const Eigen::Vector4d& pl) {
+          return pl.head<3>().dot(p) <= pl[3];
+        })) {
+      return true;
+    }
+  }
+  return false;
+}
 
 bool envCollideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
   auto* c = static_cast<EnvCollide*>(cdata);
   c->data->result.clear();
   fcl::collide(o1, o2, c->data->request, c->data->result);
-  if (!c->data->result.isCollision()) return false;
-  c->hit = (o1 == c->robot) ? o2 : o1;
+  const fcl::CollisionObjectd* other = (o1 == c->robot) ? o2 : o1;
+  if (!c->data->result.isCollision() &&
+      (c->padded == nullptr || !insidePaddedHull(*c->robot, *c->padded, *other))) {
+    return false;
+  }
+  c->hit = other;
   return true;
 }
 
@@ -183,11 +213,14 @@ EnvironmentContact environmentContact(const CollisionModel& model, CollisionData
     for (const EnvironmentGroup& g : env.groups) {
       const int k = g.padded_of_shape[su];
       RobotObject* obj = &d.objects[su];
+      const RobotShape* padded = nullptr;
       if (k >= 0) {
         obj = &d.padded[static_cast<std::size_t>(k)];
-        obj->setPose(d.objects[su].getTransform(), env.padded[static_cast<std::size_t>(k)]);
+        padded = &env.padded[static_cast<std::size_t>(k)];
+        obj->setPose(d.objects[su].getTransform(), *padded);
+        if (padded->planes.empty()) padded = nullptr;
       }
-      EnvCollide c{&d, obj, nullptr};
+      EnvCollide c{&d, obj, nullptr, padded};
       g.manager->collide(obj, &c, &envCollideCallback);
       if (c.hit == nullptr) continue;
       const double padding = k >= 0 ? env.padded_amount[static_cast<std::size_t>(k)] : 0.0;

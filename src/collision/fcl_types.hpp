@@ -25,6 +25,9 @@ struct RobotShape {
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
   Eigen::Vector3d aabb_center_S = Eigen::Vector3d::Zero();  ///< local AABB centre (shape frame)
   Eigen::Vector3d aabb_half_S = Eigen::Vector3d::Zero();    ///< local AABB half extents
+  /// Padded meshes only: the padded hull's planes (n, d: n . p_S <= d inside), shape frame. The
+  /// hull is checked as a triangle surface; these find an environment object inside it.
+  std::vector<Eigen::Vector4d> planes;
 };
 
 /// Robot geometry plus ACM; shared by models that differ only by environment.

@@ -153,6 +153,33 @@ TEST(Padding, PaddedBoxesAreNotMuchLargerThanTheClearance) {
   EXPECT_GT(far, 100);
 }
 
+TEST(Padding, ASmallObjectInsideAPaddedMeshHullIsFound) {
+  // A padded mesh is checked as its hull's triangles; a 4 mm cube 5 mm above the L mesh's top
+  // face touches none of them, and is found inside the hull. One piercing the mesh, too.
+  testing::TempDir tmp;
+  const auto robot = std::make_shared<const robot::RobotModel>(meshArm(tmp));
+  robot::RobotData rd(*robot);
+  robot::forwardKinematics(*robot, rd, q2(0, 0));  // l2 along x from 0.6, top face at z = 1.03
+  CollisionSettings s = noSampling();
+  s.padding.links = 0.01;
+  s.padding.tool_links = std::vector<std::string>{"tip"};
+  for (const double z : {1.035, 1.03}) {
+    const CollisionModel m(robot, {boxAt("pebble", {0.004, 0.004, 0.004}, translation(0.8, 0, z))},
+                           s);
+    CollisionData data(m);
+    CollisionReport r;
+    EXPECT_EQ(environmentContact(m, data, rd, Eigen::Isometry3d::Identity(), &r),
+              EnvironmentContact::kPadding)
+        << z;
+    EXPECT_EQ(r.first, "l2");
+  }
+  const CollisionModel far(robot, {boxAt("pebble", {0.004, 0.004, 0.004}, translation(0.8, 0, 1.06))},
+                           s);
+  CollisionData data(far);
+  EXPECT_EQ(environmentContact(far, data, rd, Eigen::Isometry3d::Identity()),
+            EnvironmentContact::kNone);
+}
+
 TEST(Padding, EndEffectorIsTheRigidBodyOfTheToolLink) {
   // tip hangs on l2 through the fixed joint tipj; flap hangs on l2 through j3, which no planning
   // joint moves unless it is coupled to j2.
