@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <tuple>
 
 #include "placecover/core/rng.hpp"
 #include "placecover/core/timer.hpp"
@@ -110,6 +111,27 @@ std::vector<int> EagerEdgeStrategy::walk(const PlacementContext& ctx, GuardGraph
   return tourWalk(graph.size(), cost, tour);
 }
 
+namespace {
+// Adds the unplanned edges of least lower bound to @p todo (sorted) up to kMinBatch.
+template <typename Cost>
+void fillBatch(const GuardGraph& graph, const Cost& cost, std::vector<std::pair<int, int>>& todo) {
+  std::vector<std::tuple<double, int, int>> spare;
+  for (int a = 0; a < graph.size(); ++a) {
+    for (int b = a + 1; b < graph.size(); ++b) {
+      if (graph.state(a, b) == GuardGraph::State::kUnplanned &&
+          !std::binary_search(todo.begin(), todo.end(), std::make_pair(a, b))) {
+        spare.emplace_back(cost(a, b), a, b);
+      }
+    }
+  }
+  const std::size_t add = std::min(spare.size(), LazyEdgeStrategy::kMinBatch - todo.size());
+  std::partial_sort(spare.begin(), spare.begin() + static_cast<std::ptrdiff_t>(add), spare.end());
+  for (std::size_t k = 0; k < add; ++k)
+    todo.emplace_back(std::get<1>(spare[k]), std::get<2>(spare[k]));
+  std::sort(todo.begin(), todo.end());
+}
+}  // namespace
+
 std::vector<int> LazyEdgeStrategy::walk(const PlacementContext& ctx, GuardGraph& graph,
                                         const EdgeSolver& edges, const TourSolver& tour) const {
   const auto& model = ctx.validator->robot();
@@ -141,6 +163,7 @@ std::vector<int> LazyEdgeStrategy::walk(const PlacementContext& ctx, GuardGraph&
     std::sort(todo.begin(), todo.end());
     todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
     if (todo.empty()) return w;
+    if (todo.size() < kMinBatch) fillBatch(graph, cost, todo);
     graph.plan(ctx, edges, todo);
   }
 }

@@ -72,9 +72,15 @@ class EagerEdgeStrategy : public EdgeStrategy {
 /// Lazy multi-goal planning (after Saha et al., IJRR 2006): unplanned edges cost a lower bound
 /// of their tool path length (the straight distance between the tool origins), failed ones
 /// +infinity; solve the tour over the metric closure, plan the unplanned edges it uses, repeat
-/// until the tour uses only solved edges. Guards the closure cannot reach drop out.
+/// until the tour uses only solved edges. Guards the closure cannot reach drop out. A round that
+/// would plan fewer than kMinBatch edges also plans the unplanned edges of least lower bound (the
+/// likeliest next tour edges), so that the rounds keep every core busy; the batches do not
+/// depend on the thread count.
 class LazyEdgeStrategy : public EdgeStrategy {
  public:
+  /// Fewest edges planned per round (while unplanned edges remain).
+  static constexpr std::size_t kMinBatch = 4;
+
   std::vector<int> walk(const PlacementContext& ctx, GuardGraph& graph, const EdgeSolver& edges,
                         const TourSolver& tour) const override;
 };
