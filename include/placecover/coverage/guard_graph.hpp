@@ -79,7 +79,7 @@ class EagerEdgeStrategy : public EdgeStrategy {
 class LazyEdgeStrategy : public EdgeStrategy {
  public:
   /// Fewest edges planned per round (while unplanned edges remain).
-  static constexpr std::size_t kMinBatch = 4;
+  static constexpr std::size_t kMinBatch = 2;
 
   std::vector<int> walk(const PlacementContext& ctx, GuardGraph& graph, const EdgeSolver& edges,
                         const TourSolver& tour) const override;
