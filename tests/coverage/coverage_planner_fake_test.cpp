@@ -306,7 +306,7 @@ TEST(PlanCoverageFake, LazyStrategyPlansFewerEdgesWithTheSameSeedsAndMatchesTheE
   const auto [eager, eager_calls] = run(false);
   const auto [lazy, lazy_calls] = run(true);
   EXPECT_EQ(eager.edges_planned, 28);
-  // 13 tour edges plus the spare edges of single-edge rounds (LazyEdgeStrategy::kMinBatch).
+  // The tour edges plus the spare edges of single-edge rounds (LazyEdgeStrategy::kMinBatch).
   EXPECT_LE(lazy.edges_planned, 15);
   EXPECT_EQ(lazy.edges_all_pairs, 28);
   EXPECT_EQ(lazy.covered, (std::vector<int>{1, 2, 3, 4, 6, 7}));  // guard 5 is unconnected
