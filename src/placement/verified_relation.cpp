@@ -4,7 +4,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <numbers>
 
 #include "placecover/core/error.hpp"
 #include "placecover/core/rng.hpp"
@@ -14,9 +16,27 @@ namespace placecover::placement {
 
 namespace {
 constexpr std::uint64_t kVerifyStream = 0x7e41f;
+constexpr std::size_t kMaxSeeds = 2;
+constexpr std::size_t kNoCell =
+    static_cast<std::size_t>(-1);  // witnesses an IK check starts from before its own attempts
 }  // namespace
 
-ReachBound::ReachBound(const reachability::ReachabilityMap& map, int dilation) {
+namespace {
+// Largest angle between a unit direction and its nearest bin (estimated on a finer Fibonacci
+// set, plus a margin for the directions between its points).
+double coveringRadius(const reachability::DirectionSet& bins) {
+  const reachability::DirectionSet probe(reachability::kMaxDirections);
+  double worst = 0.0;
+  for (const auto& d : probe.directions()) {
+    worst = std::max(worst, std::acos(std::clamp(d.dot(bins[bins.nearest(d)]), -1.0, 1.0)));
+  }
+  const double probe_spacing = std::sqrt(4.0 * std::numbers::pi / probe.size());
+  return worst + probe_spacing;
+}
+}  // namespace
+
+ReachBound::ReachBound(const reachability::ReachabilityMap& map, int dilation,
+                       double axis_tolerance) {
   if (dilation < 0) {
     throw InvalidArgument("ReachBound: expected dilation >= 0, got " + std::to_string(dilation));
   }
@@ -43,8 +63,36 @@ ReachBound::ReachBound(const reachability::ReachabilityMap& map, int dilation) {
     }
   }
   const std::array<std::size_t, 3> stride{1, nx, nxy};
+  const int n_bins = map.directions().size();
+  if (axis_tolerance >= 0.0 && n_bins > 0) {
+    const double limit = axis_tolerance + coveringRadius(map.directions());
+    cos_limit_ = limit >= std::numbers::pi ? -1.0 : std::cos(limit);
+    bins_ = map.directions().directions();
+    words_ = (static_cast<std::size_t>(n_bins) + 63) / 64;
+    masks_.assign(cells_.size() * words_, 0);
+    const auto& dir_codes = map.directionCodes();
+    std::size_t rank = 0;
+    for (int z = 0; z < grid.dims.z(); ++z) {
+      for (int y = 0; y < grid.dims.y(); ++y) {
+        for (int x = 0; x < grid.dims.x(); ++x) {
+          const std::size_t v =
+              (static_cast<std::size_t>(z) * grid.dims.y() + y) * grid.dims.x() + x;
+          if (codes[v] == 0) continue;
+          const std::size_t cell = static_cast<std::size_t>(z + dilation) * nxy +
+                                   static_cast<std::size_t>(y + dilation) * nx +
+                                   static_cast<std::size_t>(x + dilation);
+          const std::uint8_t* dc = &dir_codes[rank++ * static_cast<std::size_t>(n_bins)];
+          for (int b = 0; b < n_bins; ++b) {
+            if (dc[b] != 0)
+              masks_[cell * words_ + static_cast<std::size_t>(b / 64)] |= 1ULL << (b % 64);
+          }
+        }
+      }
+    }
+  }
   for (int axis = 0; axis < 3 && dilation > 0; ++axis) {
     std::vector<std::uint8_t> out(cells_.size(), 0);
+    std::vector<std::uint64_t> out_masks(masks_.size(), 0);
     const int n_axis = dims_[axis];
     for (std::size_t v = 0; v < cells_.size(); ++v) {
       if (cells_[v] == 0) continue;
@@ -55,10 +103,15 @@ ReachBound::ReachBound(const reachability::ReachabilityMap& map, int dilation) {
       const std::size_t base =
           v - static_cast<std::size_t>(coord) * stride[static_cast<std::size_t>(axis)];
       for (int c = lo; c <= hi; ++c) {
-        out[base + static_cast<std::size_t>(c) * stride[static_cast<std::size_t>(axis)]] = 1;
+        const std::size_t u =
+            base + static_cast<std::size_t>(c) * stride[static_cast<std::size_t>(axis)];
+        out[u] = 1;
+        for (std::size_t w = 0; w < words_; ++w)
+          out_masks[u * words_ + w] |= masks_[v * words_ + w];
       }
     }
     cells_ = std::move(out);
+    masks_ = std::move(out_masks);
   }
   for (int corner = 0; corner < 8; ++corner) {
     Eigen::Vector3d c;
@@ -70,34 +123,86 @@ ReachBound::ReachBound(const reachability::ReachabilityMap& map, int dilation) {
 }
 
 bool ReachBound::mayReach(const Eigen::Vector3d& p_B) const {
-  if (cells_.empty()) return false;
+  const std::size_t v = cellIndex(p_B);
+  return v != kNoCell && cells_[v] != 0;
+}
+
+bool ReachBound::mayReach(const Eigen::Vector3d& p_B, const Eigen::Vector3d& direction_B) const {
+  const std::size_t v = cellIndex(p_B);
+  if (v == kNoCell || cells_[v] == 0) return false;
+  if (words_ == 0) return true;
+  for (std::size_t w = 0; w < words_; ++w) {
+    for (std::uint64_t m = masks_[v * words_ + w]; m != 0; m &= m - 1) {
+      const std::size_t b = w * 64 + static_cast<std::size_t>(std::countr_zero(m));
+      if (bins_[b].dot(direction_B) >= cos_limit_) return true;
+    }
+  }
+  return false;
+}
+
+std::size_t ReachBound::cellIndex(const Eigen::Vector3d& p_B) const {
+  if (cells_.empty()) return kNoCell;
   const double inv = inv_resolution_;
   const double fx = std::floor(p_B.x() * inv) - min_key_.x();
   const double fy = std::floor(p_B.y() * inv) - min_key_.y();
   const double fz = std::floor(p_B.z() * inv) - min_key_.z();
   if (!(fx >= 0.0 && fx < dims_.x() && fy >= 0.0 && fy < dims_.y() && fz >= 0.0 &&
         fz < dims_.z())) {
-    return false;
+    return kNoCell;
   }
-  const std::size_t v = (static_cast<std::size_t>(fz) * static_cast<std::size_t>(dims_.y()) +
-                         static_cast<std::size_t>(fy)) *
-                            static_cast<std::size_t>(dims_.x()) +
-                        static_cast<std::size_t>(fx);
-  return cells_[v] != 0;
+  return (static_cast<std::size_t>(fz) * static_cast<std::size_t>(dims_.y()) +
+          static_cast<std::size_t>(fy)) *
+             static_cast<std::size_t>(dims_.x()) +
+         static_cast<std::size_t>(fx);
 }
 
 struct VerifiedRelation::Pool {
   struct Scratch {
     Scratch(const constraints::StateValidator& v, const robot::IkSettings& ik)
-        : validator_data(v), robot_data(v.robot()), solver(v.robot(), ik) {}
+        : validator_data(v),
+          robot_data(v.robot()),
+          focus_data(v.robot()),
+          solver(v.robot(), ik),
+          single(v.robot(), oneAttempt(ik)) {}
+    static robot::IkSettings oneAttempt(robot::IkSettings ik) {
+      ik.max_attempts = 1;
+      return ik;
+    }
     constraints::ValidatorData validator_data;
     robot::RobotData robot_data;
-    robot::IkSolver solver;
+    robot::RobotData focus_data;
+    robot::IkSolver solver;  // the transport attempt, then random restarts
+    robot::IkSolver single;  // one attempt from a given start (a witness)
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
   Pool(const constraints::StateValidator& v, const robot::IkSettings& ik)
       : scratch([&v, ik] { return Scratch(v, ik); }) {}
 };
+
+// A valid configuration found for some point of a pose, with its tool focus (world frame).
+struct VerifiedRelation::Witness {
+  Eigen::VectorXd q;
+  Eigen::Vector3d focus_W;
+};
+
+// One pair check of a batch: its plan (witness seeds, attempts) and its outcome.
+struct VerifiedRelation::Check {
+  int t = -1;                  // the point
+  std::vector<int> seeds;      // indices of earlier witnesses to start IK from, nearest first
+  int attempts = 0;            // then: the transport attempt and random restarts
+  bool covers = false;         // the last found configuration covers the point itself
+  std::vector<Witness> found;  // every valid configuration, in the order found
+};
+
+namespace {
+VerifySettings effective(VerifySettings s) {
+  if (s.effort == VerifyEffort::kExhaustive) {
+    s.ik.max_attempts = std::max(s.ik.max_attempts, kExhaustiveIkAttempts);
+    s.oriented_bound = false;  // the reference checks every pair the position bound allows
+  }
+  return s;
+}
+}  // namespace
 
 VerifiedRelation::VerifiedRelation(std::shared_ptr<const constraints::StateValidator> validator,
                                    const coverage::TargetPoints& targets,
@@ -109,15 +214,16 @@ VerifiedRelation::VerifiedRelation(std::shared_ptr<const constraints::StateValid
       T_(targets),
       G_(G),
       task_(task),
-      settings_(settings),
+      settings_(effective(settings)),
       seed_(seed),
       bound_(G.size(), Bitset(targets.size())),
       checked_(G.size(), Bitset(targets.size())),
       coverable_(G.size(), Bitset(targets.size())),
       solutions_(G.size()),
-      pool_(std::make_unique<Pool>(*validator_, settings.ik)) {
+      pool_(std::make_unique<Pool>(*validator_, settings_.ik)) {
   Stopwatch sw;
-  const ReachBound reach(map, settings.reach_dilation);
+  const ReachBound reach(map, settings.reach_dilation,
+                         settings.oriented_bound ? task_.normal_tolerance : -1.0);
   // Only points within the bound's radius (plus the standoff) of a pose can pass it.
   const double radius = reach.radius() + task_.standoff + 1e-9;
   tbb::enumerable_thread_specific<std::vector<int>> near;
@@ -127,7 +233,8 @@ VerifiedRelation::VerifiedRelation(std::shared_ptr<const constraints::StateValid
     T_.index.radiusSearch(G[g].translation(), radius, ids);
     for (int id : ids) {
       const auto t = static_cast<std::size_t>(id);
-      if (reach.mayReach(X_BW * (T_.p_W[t] + task_.standoff * T_.n_W[t]))) bound_[g].set(t);
+      const Eigen::Vector3d p_B = X_BW * (T_.p_W[t] + task_.standoff * T_.n_W[t]);
+      if (reach.mayReach(p_B, X_BW.linear() * -T_.n_W[t])) bound_[g].set(t);
     }
   });
   for (const auto& b : bound_) stats_.bound_pairs += b.count();
@@ -136,7 +243,8 @@ VerifiedRelation::VerifiedRelation(std::shared_ptr<const constraints::StateValid
 
 VerifiedRelation::~VerifiedRelation() = default;
 
-bool VerifiedRelation::checkPair(std::size_t g, int t, Eigen::VectorXd* q_out) const {
+void VerifiedRelation::runCheck(std::size_t g, int t, const std::vector<Witness>& witnesses,
+                                Check& check) const {
   auto& s = pool_->scratch.local();
   const auto& model = validator_->robot();
   const Eigen::Isometry3d& X_WB = G_[g];
@@ -150,75 +258,118 @@ bool VerifiedRelation::checkPair(std::size_t g, int t, Eigen::VectorXd* q_out) c
   target.axis_tolerance = task_.normal_tolerance;
   Rng rng(deriveSeed(
       seed_, {kVerifyStream, static_cast<std::uint64_t>(g), static_cast<std::uint64_t>(t)}));
+  // Every valid configuration is kept as a witness; IK goes on until one covers t itself.
   const auto accept = [&](const Eigen::VectorXd& q) {
-    return validator_->isValid(s.validator_data, q, X_WB);
+    if (!validator_->isValid(s.validator_data, q, X_WB)) return false;
+    robot::toolForwardKinematics(model, s.focus_data, q);
+    check.found.push_back({q, coverage::toolFocus(model, s.focus_data, X_WB, task_.standoff)});
+    return (check.found.back().focus_W - p).norm() < task_.coverage_radius;
   };
-  const robot::IkResult res = s.solver.solve(s.robot_data, target, model.transport(), rng, accept);
-  if (!res.ok()) return false;
-  robot::toolForwardKinematics(model, s.robot_data, res.q);
-  const Eigen::Vector3d focus = coverage::toolFocus(model, s.robot_data, X_WB, task_.standoff);
-  if (!((focus - p).norm() < task_.coverage_radius)) return false;
-  if (q_out != nullptr) *q_out = res.q;
+  // One attempt from each seed draws nothing from rng, so the attempts after them are those of
+  // an unseeded check.
+  for (int w : check.seeds) {
+    const auto& q0 = witnesses[static_cast<std::size_t>(w)].q;
+    if (s.single.solve(s.robot_data, target, q0, rng, accept).ok()) {
+      check.covers = true;
+      return;
+    }
+  }
+  if (check.attempts <= 0) return;
+  robot::IkSolver& solver = check.attempts == 1 ? s.single : s.solver;
+  check.covers = solver.solve(s.robot_data, target, model.transport(), rng, accept).ok();
+}
+
+bool VerifiedRelation::checkPair(std::size_t g, int t, Eigen::VectorXd* q_out) const {
+  Check check;
+  check.attempts = settings_.ik.max_attempts;
+  runCheck(g, t, {}, check);
+  if (!check.covers) return false;
+  if (q_out != nullptr) *q_out = check.found.back().q;
   return true;
 }
 
-std::vector<char> VerifiedRelation::checkBatch(std::size_t g, const std::vector<int>& ids,
-                                               std::vector<Eigen::VectorXd>& q) const {
-  q.assign(ids.size(), Eigen::VectorXd());
-  std::vector<char> ok(ids.size(), 0);
-  tbb::parallel_for(std::size_t{0}, ids.size(),
-                    [&](std::size_t k) { ok[k] = checkPair(g, ids[k], &q[k]) ? 1 : 0; });
-  return ok;
-}
-
-void VerifiedRelation::markCovered(std::size_t g, const Eigen::VectorXd& q,
+void VerifiedRelation::markCovered(std::size_t g, const Witness& w,
                                    std::vector<std::pair<int, Eigen::VectorXd>>& found) {
-  auto& s = pool_->scratch.local();
-  const auto& model = validator_->robot();
-  robot::toolForwardKinematics(model, s.robot_data, q);
-  const Eigen::Vector3d focus = coverage::toolFocus(model, s.robot_data, G_[g], task_.standoff);
-  T_.index.radiusSearch(focus, task_.coverage_radius, hits_);
+  T_.index.radiusSearch(w.focus_W, task_.coverage_radius, hits_);
   std::sort(hits_.begin(), hits_.end());
   for (int h : hits_) {
     const auto hu = static_cast<std::size_t>(h);
     if (!bound_[g].test(hu) || coverable_[g].test(hu)) continue;
     coverable_[g].set(hu);
     checked_[g].set(hu);
-    found.emplace_back(h, q);
+    found.emplace_back(h, w.q);
   }
 }
+
+namespace {
+// Indices of the (at most) @p k witnesses whose focus is nearest to @p p within @p radius,
+// nearest first (ties: the earlier witness).
+template <class Witnesses>
+std::vector<int> nearestWitnesses(const Witnesses& w, const Eigen::Vector3d& p, double radius,
+                                  std::size_t k) {
+  std::vector<std::pair<double, int>> best;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const double d = (w[i].focus_W - p).squaredNorm();
+    if (!(d < radius * radius)) continue;
+    best.emplace_back(d, static_cast<int>(i));
+  }
+  const std::size_t m = std::min(k, best.size());
+  std::partial_sort(best.begin(), best.begin() + static_cast<std::ptrdiff_t>(m), best.end());
+  std::vector<int> out;
+  for (std::size_t i = 0; i < m; ++i) out.push_back(best[i].second);
+  return out;
+}
+}  // namespace
 
 void VerifiedRelation::checkPoints(std::size_t g, const std::vector<int>& todo) {
   if (todo.empty()) return;
   if (settings_.should_stop && settings_.should_stop()) return;
   Stopwatch sw;
   if (checked_[g].none()) ++stats_.poses_touched;
-  // Two passes: points at least delta/2 apart first; a configuration covers every point within
-  // delta of its tool focus, so the second pass only checks the points still uncovered.
-  std::vector<int> first;
-  std::vector<int> second;
-  const double spacing = 0.5 * task_.coverage_radius;
-  for (int t : todo) {
-    const Eigen::Vector3d& p = T_.p_W[static_cast<std::size_t>(t)];
-    const bool near = std::any_of(first.begin(), first.end(), [&](int f) {
-      return (T_.p_W[static_cast<std::size_t>(f)] - p).norm() < spacing;
-    });
-    (near ? second : first).push_back(t);
-  }
+  const bool exhaustive = settings_.effort == VerifyEffort::kExhaustive;
+  const double delta = task_.coverage_radius;
+  // Batches of points delta, then delta/2 apart, then the rest. Only witnesses of earlier
+  // batches seed IK, so the result does not depend on the thread count.
+  const double spacings[] = {delta, 0.5 * delta, 0.0};
+  std::vector<Witness> witnesses;
   std::vector<std::pair<int, Eigen::VectorXd>> found;
-  for (int pass = 0; pass < 2; ++pass) {
-    std::vector<int> ids = pass == 0 ? first : std::vector<int>{};
-    if (pass == 1) {
-      for (int t : second) {
-        if (!coverable_[g].test(static_cast<std::size_t>(t))) ids.push_back(t);
-      }
+  std::vector<int> rest = todo;
+  for (const double spacing : spacings) {
+    std::vector<int> batch;
+    std::vector<int> later;
+    for (int t : rest) {
+      const Eigen::Vector3d& p = T_.p_W[static_cast<std::size_t>(t)];
+      const bool near = spacing > 0.0 && std::any_of(batch.begin(), batch.end(), [&](int f) {
+                          return (T_.p_W[static_cast<std::size_t>(f)] - p).norm() < spacing;
+                        });
+      (near ? later : batch).push_back(t);
     }
-    std::vector<Eigen::VectorXd> q;
-    const std::vector<char> ok = checkBatch(g, ids, q);
-    stats_.pairs_checked += ids.size();
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-      checked_[g].set(static_cast<std::size_t>(ids[k]));
-      if (ok[k]) markCovered(g, q[k], found);
+    rest = std::move(later);
+    // A covered point is only tried from its nearest witnesses (cheap: they are close), which
+    // moves witnesses outwards to where a point's own IK from far away may fail.
+    std::vector<Check> checks;
+    for (int t : batch) {
+      Check c;
+      c.t = t;
+      c.seeds =
+          nearestWitnesses(witnesses, T_.p_W[static_cast<std::size_t>(t)], 2.0 * delta, kMaxSeeds);
+      const bool covered = coverable_[g].test(static_cast<std::size_t>(t));
+      c.attempts = settings_.ik.max_attempts;
+      if (!exhaustive && covered) c.attempts = 0;
+      // Failed-neighbour shortcut: after the first batch every point lies within delta of a
+      // checked one; with no witness within 2 delta those all failed, so one attempt will do.
+      if (!exhaustive && !covered && c.seeds.empty() && spacing < delta) c.attempts = 1;
+      if (!c.seeds.empty() || c.attempts > 0) checks.push_back(std::move(c));
+    }
+    tbb::parallel_for(std::size_t{0}, checks.size(),
+                      [&](std::size_t k) { runCheck(g, checks[k].t, witnesses, checks[k]); });
+    stats_.pairs_checked += checks.size();
+    for (auto& check : checks) {
+      checked_[g].set(static_cast<std::size_t>(check.t));
+      for (auto& w : check.found) {
+        markCovered(g, w, found);
+        witnesses.push_back(std::move(w));
+      }
     }
   }
   for (int t : todo) checked_[g].set(static_cast<std::size_t>(t));

@@ -52,15 +52,31 @@ class Verified : public ::testing::Test {
     const auto& p = *prepared_;
     return {p.validator, *p.targets, p.G, *p.map, p.scenario.task, vs, p.seed};
   }
+  // rel.solution(g, t) is a valid configuration whose tool focus covers T's point t.
+  static void expectWitness(const VerifiedRelation& rel, const coverage::TargetPoints& T,
+                            std::size_t g, int t) {
+    const auto& p = *prepared_;
+    constraints::ValidatorData vd(*p.validator);
+    robot::RobotData rd(p.validator->robot());
+    const Eigen::VectorXd* q = rel.solution(g, t);
+    ASSERT_NE(q, nullptr);
+    ASSERT_TRUE(p.validator->isValid(vd, *q, p.G[g]));
+    robot::toolForwardKinematics(p.validator->robot(), rd, *q);
+    const Eigen::Vector3d focus =
+        coverage::toolFocus(p.validator->robot(), rd, p.G[g], p.scenario.task.standoff);
+    EXPECT_LT((focus - T.p_W[static_cast<std::size_t>(t)]).norm(), p.scenario.task.coverage_radius);
+  }
   static io::PreparedScenario* prepared_;
 };
 io::PreparedScenario* Verified::prepared_ = nullptr;
 
-TEST_F(Verified, BoundHoldsEveryPairTheIkCanCoverAndTheRelationEveryDirectPair) {
+// The failed-neighbour shortcut (one attempt far from every witness) may lose a direct pair.
+TEST_F(Verified, BoundHoldsEveryPairTheIkCanCoverAndTheRelationAlmostEveryDirectPair) {
   const auto& p = *prepared_;
   VerifiedRelation rel = relation();
   ASSERT_GT(p.G.size(), 20U);
   std::size_t direct = 0;
+  std::size_t missed = 0;
   for (std::size_t g = 0; g < rel.size(); ++g) {
     const Bitset& coverable = rel.verify(g);
     for (std::size_t t = 0; t < p.targets->size(); ++t) {
@@ -68,25 +84,32 @@ TEST_F(Verified, BoundHoldsEveryPairTheIkCanCoverAndTheRelationEveryDirectPair) 
       if (!rel.checkPair(g, static_cast<int>(t), nullptr)) continue;
       ++direct;
       EXPECT_TRUE(rel.bound(g).test(t)) << "pose " << g << " point " << t;
-      EXPECT_TRUE(coverable.test(t)) << "pose " << g << " point " << t;
+      if (!coverable.test(t)) ++missed;
     }
   }
   EXPECT_GT(direct, 100U);
+  EXPECT_LE(100 * missed, direct) << missed << " of " << direct << " direct pairs missed";
 }
 
 TEST_F(Verified, BoundSetsEqualTheReachTestOverEveryPair) {
   const auto& p = *prepared_;
   const VerifiedRelation rel = relation();
-  const ReachBound reach(*p.map, VerifySettings{}.reach_dilation);
+  const ReachBound reach(*p.map, VerifySettings{}.reach_dilation, p.scenario.task.normal_tolerance);
+  const ReachBound position(*p.map, VerifySettings{}.reach_dilation);
   const double standoff = p.scenario.task.standoff;
   std::size_t n = 0;
+  std::size_t n_position = 0;
   for (std::size_t g = 0; g < rel.size(); ++g) {
     Bitset brute(p.targets->size());
     const Eigen::Isometry3d X_BW = p.G[g].inverse();
     for (std::size_t t = 0; t < p.targets->size(); ++t) {
       const Eigen::Vector3d p_B = X_BW * (p.targets->p_W[t] + standoff * p.targets->n_W[t]);
-      if (reach.mayReach(p_B)) {
+      const Eigen::Vector3d d_B = X_BW.linear() * -p.targets->n_W[t];
+      EXPECT_EQ(position.mayReach(p_B), reach.mayReach(p_B));
+      if (position.mayReach(p_B, d_B)) ++n_position;
+      if (reach.mayReach(p_B, d_B)) {
         brute.set(t);
+        EXPECT_TRUE(position.mayReach(p_B));
         EXPECT_LE(p_B.norm(), reach.radius());
       }
     }
@@ -94,30 +117,65 @@ TEST_F(Verified, BoundSetsEqualTheReachTestOverEveryPair) {
     n += brute.count();
   }
   EXPECT_GT(n, 0U);
+  EXPECT_GE(n_position, n);
   EXPECT_FALSE(reach.mayReach(Eigen::Vector3d(reach.radius() + 0.01, 0, 0)));
 }
 
 TEST_F(Verified, EveryCoverablePointHasAValidConfigurationWithinTheRadius) {
   const auto& p = *prepared_;
   VerifiedRelation rel = relation();
-  constraints::ValidatorData vd(*p.validator);
-  robot::RobotData rd(p.validator->robot());
   std::size_t n = 0;
   for (std::size_t g = 0; g < rel.size(); ++g) {
     for (int t : rel.verify(g).ids()) {
-      const Eigen::VectorXd* q = rel.solution(g, t);
-      ASSERT_NE(q, nullptr);
-      ASSERT_TRUE(p.validator->isValid(vd, *q, p.G[g]));
-      robot::toolForwardKinematics(p.validator->robot(), rd, *q);
-      const Eigen::Vector3d focus =
-          coverage::toolFocus(p.validator->robot(), rd, p.G[g], p.scenario.task.standoff);
-      EXPECT_LT((focus - p.targets->p_W[static_cast<std::size_t>(t)]).norm(),
-                p.scenario.task.coverage_radius);
+      expectWitness(rel, *p.targets, g, t);
       ++n;
     }
     EXPECT_EQ(rel.solution(g, -1), nullptr);
   }
   EXPECT_EQ(n, rel.stats().pairs_coverable);
+}
+
+// Every other point faces into the table (normal flipped): its own IK target lies inside the
+// table top, so no valid configuration of its own exists, but a configuration found for a
+// neighbouring point covers it when its focus is within the coverage radius.
+TEST_F(Verified, PointsWithoutAnIkSolutionOfTheirOwnAreCoveredByWitnesses) {
+  const auto& p = *prepared_;
+  std::vector<Eigen::Vector3d> n = p.targets->n_W;
+  for (std::size_t t = 1; t < n.size(); t += 2) n[t] = -n[t];
+  const coverage::TargetPoints T(p.targets->p_W, n);
+  VerifySettings vs;
+  vs.oriented_bound = false;  // the oriented bound rules the flipped points out
+  VerifiedRelation rel(p.validator, T, p.G, *p.map, p.scenario.task, vs, p.seed);
+  rel.verifyEverything();
+  std::size_t witnessed = 0;
+  for (std::size_t g = 0; g < rel.size(); ++g) {
+    for (int t : rel.coverable(g).ids()) {
+      if (t % 2 == 0) continue;
+      ASSERT_FALSE(rel.checkPair(g, t, nullptr)) << "pose " << g << " point " << t;
+      expectWitness(rel, T, g, t);
+      ++witnessed;
+    }
+  }
+  EXPECT_GT(witnessed, 20U);
+}
+
+TEST_F(Verified, ExhaustiveEffortFindsAtLeastTheDefaultPairs) {
+  VerifiedRelation def = relation();
+  def.verifyEverything();
+  VerifySettings vs;
+  vs.effort = VerifyEffort::kExhaustive;
+  VerifiedRelation ex = relation(vs);
+  ex.verifyEverything();
+  std::size_t n_def = 0;
+  std::size_t n_ex = 0;
+  for (std::size_t g = 0; g < def.size(); ++g) {
+    n_def += def.coverable(g).count();
+    n_ex += ex.coverable(g).count();
+    EXPECT_EQ(ex.checked(g), ex.bound(g));
+  }
+  EXPECT_GE(n_ex, n_def);
+  EXPECT_GE(ex.stats().pairs_checked, def.stats().pairs_checked);
+  EXPECT_EQ(ex.stats().pairs_checked, ex.stats().bound_pairs);
 }
 
 TEST_F(Verified, LazyGreedyPicksTheEagerGreedySequenceAndVerifiesFewerPoses) {

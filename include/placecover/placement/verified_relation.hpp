@@ -20,17 +20,22 @@
 
 namespace placecover::placement {
 
-/// A conservative reach test: the map's reached voxels (any quality, position only), dilated by
-/// a number of voxels, so that it holds every tool-origin position the IK can reach (the map is
-/// built by sampling, so voxels at the border of the workspace may be missing: the dilation
-/// covers them).
+/// A conservative reach test: the map's reached voxels (any quality), dilated by a number of
+/// voxels, so that it holds every tool-origin position the IK can reach (the map is built by
+/// sampling, so voxels at the border of the workspace may be missing: the dilation covers them).
+/// The orientation-aware test also asks for a tool-axis direction bin reached in the dilated
+/// voxel within the axis tolerance plus the bins' covering radius of the wanted direction.
 class ReachBound {
  public:
   /// @param dilation voxels added in every direction (Chebyshev distance), >= 0
+  /// @param axis_tolerance rad, for mayReach(p_B, direction_B); negative: position only
   /// @throws InvalidArgument for a negative dilation
-  ReachBound(const reachability::ReachabilityMap& map, int dilation);
+  ReachBound(const reachability::ReachabilityMap& map, int dilation, double axis_tolerance = -1.0);
   /// True when the tool origin may reach @p p_B (base frame, m).
   bool mayReach(const Eigen::Vector3d& p_B) const;
+  /// True when the tool origin may reach @p p_B with the tool axis within the axis tolerance of
+  /// unit @p direction_B (base frame); mayReach(p_B) when the bound is position only.
+  bool mayReach(const Eigen::Vector3d& p_B, const Eigen::Vector3d& direction_B) const;
   /// Distance from the base origin beyond which mayReach is always false (m).
   double radius() const { return radius_; }
 
@@ -41,13 +46,31 @@ class ReachBound {
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
   std::vector<std::uint8_t> cells_;
   double radius_ = 0.0;
+  // Orientation-aware: words_ words of reached direction bins per dilated voxel.
+  std::size_t cellIndex(const Eigen::Vector3d& p_B) const;
+  std::size_t words_ = 0;
+  std::vector<std::uint64_t> masks_;
+  std::vector<Eigen::Vector3d> bins_;
+  double cos_limit_ = -1.0;
 };
+
+/// How hard the verified relation looks for a coverable pair's configuration.
+enum class VerifyEffort {
+  kDefault,     ///< IK only for points no configuration found so far covers
+  kExhaustive,  ///< IK for every pair of the bound, kExhaustiveIkAttempts attempts (a reference)
+};
+
+/// IK attempts per pair of VerifyEffort::kExhaustive (at least).
+inline constexpr int kExhaustiveIkAttempts = 30;
 
 /// Settings of the verified relation.
 struct VerifySettings {
-  /// IK budget per pair (the guard sampler's budget by default).
+  /// IK budget per pair (the guard sampler's budget by default): the attempts from the transport
+  /// configuration and random restarts, after those seeded from neighbouring witnesses.
   robot::IkSettings ik{.max_iterations = 40, .max_attempts = 4};
-  int reach_dilation = 1;  ///< voxels of ReachBound's dilation
+  int reach_dilation = 1;      ///< voxels of ReachBound's dilation
+  bool oriented_bound = true;  ///< the reach bound also checks the tool-axis direction bins
+  VerifyEffort effort = VerifyEffort::kDefault;
   /// Polled before each pose's checks (thread-safe; may be empty): once it returns true, verify()
   /// checks nothing more (unchecked poses stay unchecked and report no coverable point).
   std::function<bool()> should_stop;
@@ -82,9 +105,11 @@ class VerifiedRelation {
   std::size_t size() const { return bound_.size(); }
   /// U(p): points whose tool-origin position passes the reach bound from pose @p g.
   const Bitset& bound(std::size_t g) const { return bound_[g]; }
-  /// On the first call for @p g: checks g against every point of bound(g) (points delta/2
-  /// apart first, then those not yet covered by a found configuration). Returns the coverable
-  /// points of g.
+  /// On the first call for @p g: checks g against every point of bound(g) in batches of points
+  /// delta, then delta/2 apart, then the rest; every valid configuration found is a witness for
+  /// the bound points within delta of its tool focus, and IK of a later batch starts from the
+  /// nearest witnesses of earlier ones. Points already covered by a witness are not checked
+  /// (unless the effort is exhaustive). Returns the coverable points of g.
   const Bitset& verify(std::size_t g);
   /// Checks every pose against its whole bound, in parallel over poses (the eager relation).
   void verifyEverything();
@@ -97,15 +122,18 @@ class VerifiedRelation {
   /// Work so far.
   const VerifyStats& stats() const { return stats_; }
 
-  /// One pair check (IK + validator), deterministic in (seed, g, t); exposed for tests.
+  /// One pair check (IK + validator from the transport configuration and random restarts, no
+  /// witness seeds), deterministic in (seed, g, t); exposed for tests. @p q_out: the valid
+  /// configuration whose focus lies within the coverage radius of t.
   bool checkPair(std::size_t g, int t, Eigen::VectorXd* q_out) const;
 
  private:
   struct Pool;
+  struct Witness;
+  struct Check;
   void checkPoints(std::size_t g, const std::vector<int>& todo);
-  std::vector<char> checkBatch(std::size_t g, const std::vector<int>& ids,
-                               std::vector<Eigen::VectorXd>& q) const;
-  void markCovered(std::size_t g, const Eigen::VectorXd& q,
+  void runCheck(std::size_t g, int t, const std::vector<Witness>& witnesses, Check& check) const;
+  void markCovered(std::size_t g, const Witness& w,
                    std::vector<std::pair<int, Eigen::VectorXd>>& found);
 
   std::shared_ptr<const constraints::StateValidator> validator_;
