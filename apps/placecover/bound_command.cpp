@@ -1,4 +1,5 @@
-// `placecover bound SCENARIO.yaml [--seed N] [--coverage F] [--time-limit S] [--out DIR]`.
+// `placecover bound SCENARIO.yaml [--seed N] [--coverage F] [--time-limit S] [--effort E]
+// [--out DIR]`.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -23,6 +24,7 @@ struct BoundOptions {
   double time_limit = 60.0;
   int threads = 0;
   bool no_cache = false;
+  std::string effort = "default";
   std::string out;
 };
 
@@ -54,6 +56,10 @@ void addBoundCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--time-limit", opts->time_limit, "CBC time limit per solve (s)");
   cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)")
       ->check(kThreadsCheck);
+  cmd->add_option("--effort", opts->effort,
+                  "default: the relation mode best plans on; exhaustive: IK with many restarts for "
+                  "every pair the reach bound allows (a reference, slow)")
+      ->check(CLI::IsMember({"default", "exhaustive"}));
   cmd->add_flag("--no-cache", opts->no_cache, "neither read nor write the relation cache");
   cmd->add_option("--out", opts->out, "write OUT/bound.json");
   cmd->callback([opts, &exit_code] {
@@ -62,6 +68,8 @@ void addBoundCommand(CLI::App& app, int& exit_code) {
     bs.coverage = opts->coverage;
     bs.time_limit_s = opts->time_limit;
     bs.use_cache = !opts->no_cache;
+    bs.effort = opts->effort == "exhaustive" ? placement::VerifyEffort::kExhaustive
+                                             : placement::VerifyEffort::kDefault;
     io::checkBoundSettings(bs);
     io::Scenario scenario = io::loadScenario(opts->scenario);
     const auto file = std::filesystem::path(opts->out) / "bound.json";

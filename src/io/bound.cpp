@@ -24,7 +24,7 @@ void hashVec(Hasher& h, const Eigen::Vector3d& v) {
 // Everything the verified relation depends on.
 std::uint64_t relationKey(const PreparedScenario& p, const placement::VerifySettings& vs) {
   Hasher h;
-  h.str("placecover-verified-relation-1");
+  h.str("placecover-verified-relation-2");  // 2: witnesses of every found configuration, seeds
   h.value(p.scenario.robot->hash());
   for (const auto& pair : p.collision->acm().pairs()) {  // robot config `acm` changes them
     h.value(pair.link_a);
@@ -49,6 +49,7 @@ std::uint64_t relationKey(const PreparedScenario& p, const placement::VerifySett
   h.value(vs.reach_dilation);
   h.value(vs.ik.max_attempts);
   h.value(vs.ik.max_iterations);
+  h.value(static_cast<int>(vs.effort));
   const auto& grid = p.map->grid();
   h.value(grid.resolution);
   h.bytes(grid.min_key.data(), sizeof(int) * 3);
@@ -189,7 +190,9 @@ BoundResult computeBound(const PreparedScenario& p, const BoundSettings& setting
   const std::size_t n = p.targets->size();
   r.target_points = n;
   r.candidate_poses = p.G.size();
-  const placement::VerifySettings vs = verifiedSettings(p.scenario).verify;
+  r.effort = settings.effort;
+  placement::VerifySettings vs = verifiedSettings(p.scenario).verify;
+  vs.effort = settings.effort;
   const std::uint64_t key = relationKey(p, vs);
   char name[48];
   std::snprintf(name, sizeof(name), "relation-%016llx.pcvr", static_cast<unsigned long long>(key));
@@ -204,7 +207,8 @@ BoundResult computeBound(const PreparedScenario& p, const BoundSettings& setting
   } else {
     if (status) {
       status("verifying " + std::to_string(p.G.size()) + " poses x " + std::to_string(n) +
-             " points (IK + validity)");
+             " points (IK + validity" +
+             (settings.effort == placement::VerifyEffort::kExhaustive ? ", exhaustive" : "") + ")");
     }
     placement::VerifiedRelation rel(p.validator, *p.targets, p.G, *p.map, p.scenario.task, vs,
                                     p.seed);
@@ -269,6 +273,7 @@ nlohmann::json boundToJson(const PreparedScenario& p, const BoundResult& r) {
   doc["pairs_checked"] = r.pairs_checked;
   doc["pairs_coverable"] = r.pairs_coverable;
   doc["relation_from_cache"] = r.from_cache;
+  doc["effort"] = r.effort == placement::VerifyEffort::kExhaustive ? "exhaustive" : "default";
   doc["runtime_s"] = {{"total", r.total_s}, {"relation", r.relation_s}, {"solve", r.solve_s}};
   doc["full"] = coverJson(p, f);
   if (r.partial) doc["partial"] = coverJson(p, *r.partial);

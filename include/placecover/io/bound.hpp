@@ -8,6 +8,7 @@
 
 #include "placecover/io/scenario_run.hpp"
 #include "placecover/placement/set_cover.hpp"
+#include "placecover/placement/verified_relation.hpp"
 
 namespace placecover::io {
 
@@ -18,6 +19,8 @@ struct BoundSettings {
   std::optional<double> coverage;
   double time_limit_s = 60.0;  ///< CBC limit per solve (s)
   bool use_cache = true;       ///< read/write the relation cache file
+  /// kExhaustive: IK for every bound pair with many restarts (a reference for the default).
+  placement::VerifyEffort effort = placement::VerifyEffort::kDefault;
 };
 
 /// The optimum (or bounds) for one coverage target.
@@ -38,6 +41,7 @@ struct BoundResult {
   std::size_t pairs_checked = 0;  ///< IK checks (0 when the relation came from the cache)
   std::size_t pairs_coverable = 0;
   bool from_cache = false;
+  placement::VerifyEffort effort = placement::VerifyEffort::kDefault;
   std::string cache_file;
   double relation_s = 0.0;  ///< computing or loading the relation (s)
   double solve_s = 0.0;     ///< CBC (s)
@@ -48,10 +52,11 @@ struct BoundResult {
 /// any work, so the CLI can fail fast).
 void checkBoundSettings(const BoundSettings& settings);
 
-/// Verifies every pose of @p prepared (scenario settings: reach dilation, IK attempts) and solves
-/// the set cover. The relation is cached under the cache folder by a hash of everything it
-/// depends on (robot, environment, target points, poses, task, verification settings, map grid,
-/// seed); a corrupt cache file is ignored and rewritten.
+/// Verifies every pose of @p prepared (scenario settings: reach dilation, IK attempts; the
+/// effort of @p settings) and solves the set cover. The relation is cached under the cache folder
+/// by a hash of everything it depends on (robot, environment, target points, poses, task,
+/// verification settings and effort, map grid, seed); a corrupt cache file is ignored and
+/// rewritten.
 /// @throws InvalidArgument for a coverage outside (0, 1] or a time limit <= 0
 BoundResult computeBound(const PreparedScenario& prepared, const BoundSettings& settings,
                          const StatusCallback& status = {});
