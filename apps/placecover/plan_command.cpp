@@ -53,13 +53,21 @@ void printSummary(const io::PreparedScenario& p, const placement::Solution& sol)
       p.map_from_cache ? " (cached)" : " (built)");
   const auto& sel = sol.selection;
   if (sel.verified) {
+    char cover[96];
+    if (sel.pairs_coverable == 0) {
+      std::snprintf(cover, sizeof(cover), "no coverable point");
+    } else if (sel.ilp_placements < 0) {
+      std::snprintf(cover, sizeof(cover), "greedy cover %d, no ILP", sel.greedy_placements);
+    } else {
+      std::snprintf(cover, sizeof(cover), "greedy cover %d, ILP %d (bound %d, %s)",
+                    sel.greedy_placements, sel.ilp_placements, sel.ilp_lower_bound,
+                    sel.ilp_status.empty() ? "-" : sel.ilp_status.c_str());
+    }
     std::printf(
         "selection: relation %s, selector %s, improve %s; %zu of %zu bound pairs checked on %zu "
-        "poses; greedy cover %d, ILP %d (bound %d, %s), %d redundant dropped\n",
+        "poses; %s, %d redundant dropped\n",
         sel.relation.c_str(), sel.selector.c_str(), sel.improve.c_str(), sel.pairs_checked,
-        sel.bound_pairs, sel.poses_touched, sel.greedy_placements, sel.ilp_placements,
-        sel.ilp_lower_bound, sel.ilp_status.empty() ? "-" : sel.ilp_status.c_str(),
-        sel.pruned_placements);
+        sel.bound_pairs, sel.poses_touched, cover, sel.pruned_placements);
   }
   if (sol.covered.empty() && !sol.interrupted) {
     std::printf("no target point covered: %s\n", io::noCoverageReason(p, sol).c_str());
