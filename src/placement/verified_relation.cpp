@@ -222,8 +222,8 @@ VerifiedRelation::VerifiedRelation(std::shared_ptr<const constraints::StateValid
       solutions_(G.size()),
       pool_(std::make_unique<Pool>(*validator_, settings_.ik)) {
   Stopwatch sw;
-  const ReachBound reach(map, settings.reach_dilation,
-                         settings.oriented_bound ? task_.normal_tolerance : -1.0);
+  const ReachBound reach(map, settings_.reach_dilation,
+                         settings_.oriented_bound ? task_.normal_tolerance : -1.0);
   // Only points within the bound's radius (plus the standoff) of a pose can pass it.
   const double radius = reach.radius() + task_.standoff + 1e-9;
   tbb::enumerable_thread_specific<std::vector<int>> near;

@@ -176,6 +176,10 @@ TEST_F(Verified, ExhaustiveEffortFindsAtLeastTheDefaultPairs) {
   EXPECT_GE(n_ex, n_def);
   EXPECT_GE(ex.stats().pairs_checked, def.stats().pairs_checked);
   EXPECT_EQ(ex.stats().pairs_checked, ex.stats().bound_pairs);
+  VerifySettings position;  // the reference checks every pair of the position-only bound
+  position.oriented_bound = false;
+  EXPECT_EQ(ex.stats().bound_pairs, relation(position).stats().bound_pairs);
+  EXPECT_GE(ex.stats().bound_pairs, def.stats().bound_pairs);
 }
 
 TEST_F(Verified, LazyGreedyPicksTheEagerGreedySequenceAndVerifiesFewerPoses) {
