@@ -123,15 +123,23 @@ std::vector<Eigen::Vector4d> planesOf(const geometry::TriangleMesh& hull) {
   return planes;
 }
 
-// The shape grown by @p pad (m, > 0): it contains every point within pad of the shape. A mesh
-// becomes its padded convex hull as a triangle surface (BVH-BVH queries are much cheaper than
-// FCL's convex-vs-triangle GJK) with the hull's planes for the containment test.
+// The shape grown by @p pad (m, > 0): it contains every point within pad of the shape. A box or
+// mesh becomes its padded (bevelled) convex hull as a triangle surface (BVH-BVH queries are much
+// cheaper than FCL's convex-vs-triangle GJK) with the hull's planes for the containment test.
 std::shared_ptr<fcl::CollisionGeometryd> paddedGeometry(const RobotShape& shape, double pad,
                                                         std::vector<Eigen::Vector4d>& planes) {
   switch (shape.type) {
-    case robot::ShapeType::kBox:
-      return std::make_shared<fcl::Boxd>(shape.size.x() + 2.0 * pad, shape.size.y() + 2.0 * pad,
-                                         shape.size.z() + 2.0 * pad);
+    case robot::ShapeType::kBox: {
+      std::vector<Eigen::Vector3d> corners;
+      for (int k = 0; k < 8; ++k) {
+        corners.push_back(0.5 * shape.size.cwiseProduct(
+                                    Eigen::Vector3d((k & 1) != 0 ? 1 : -1, (k & 2) != 0 ? 1 : -1,
+                                                    (k & 4) != 0 ? 1 : -1)));
+      }
+      const geometry::TriangleMesh hull = geometry::paddedConvexHull(corners, pad);
+      planes = planesOf(hull);
+      return makeBvh(hull);
+    }
     case robot::ShapeType::kCylinder:
       return std::make_shared<fcl::Cylinderd>(shape.size.x() + pad, shape.size.y() + 2.0 * pad);
     case robot::ShapeType::kSphere:

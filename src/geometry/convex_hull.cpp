@@ -143,8 +143,21 @@ TriangleMesh paddedConvexHull(const std::vector<Eigen::Vector3d>& points, double
   std::ostringstream merge;
   merge.precision(17);
   merge << "C-" << 0.1 * padding;
-  for (const Facet& f : hullFacets(points, merge.str())) {
-    const Eigen::Vector3d n = f.normal.normalized();
+  std::vector<Eigen::Vector3d> normals;
+  for (const Facet& f : hullFacets(points, merge.str())) normals.push_back(f.normal.normalized());
+  // Bevels: the 20 edge and corner directions of the 26-DOP (the frame's axes are the others).
+  // A box's padded form would reach sqrt(3) x padding out at its corners and sqrt(2) x at its
+  // edges; with them it reaches about 1.1 x padding out everywhere.
+  for (int x = -1; x <= 1; ++x) {
+    for (int y = -1; y <= 1; ++y) {
+      for (int z = -1; z <= 1; ++z) {
+        if (std::abs(x) + std::abs(y) + std::abs(z) >= 2) {
+          normals.push_back(Eigen::Vector3d(x, y, z).normalized());
+        }
+      }
+    }
+  }
+  for (const Eigen::Vector3d& n : normals) {
     double h = -std::numeric_limits<double>::infinity();
     for (const Eigen::Vector3d& p : points) h = std::max(h, n.dot(p - c));
     dual.push_back(n / (h + pad));

@@ -128,7 +128,8 @@ TEST(Padding, ContactFreePaddedShapesKeepTheClearanceMeshesAndPrimitives) {
 }
 
 TEST(Padding, PaddedBoxesAreNotMuchLargerThanTheClearance) {
-  // Boxes grow by the clearance per side: a box farther than sqrt(3) x clearance is clear.
+  // Boxes are padded with bevelled edges and corners: farther than 1.15 x clearance is clear
+  // (grown per face only, a box would need sqrt(3) x clearance at its corners).
   const auto robot = std::make_shared<const robot::RobotModel>(columnArm(10.0));
   CollisionSettings s = noSampling();
   s.padding.links = 0.02;
@@ -145,7 +146,7 @@ TEST(Padding, PaddedBoxesAreNotMuchLargerThanTheClearance) {
     if (!hit) {
       EXPECT_GE(d, 0.02 - 1e-6);
     }
-    if (d > 0.02 * std::sqrt(3.0) + 1e-6) {
+    if (d > 0.02 * 1.15 + 1e-6) {
       ++far;
       EXPECT_FALSE(hit) << "distance " << d;
     }

@@ -51,15 +51,21 @@ TEST(ConvexHull, CubeHullHasTwelveOutwardTriangles) {
   EXPECT_NEAR(insideDepth(hull, {0.5, 0.5, 0.5}), 0.5, 1e-12);  // outward winding
 }
 
-TEST(ConvexHull, PaddedCubeIsTheCubeGrownByThePadding) {
+TEST(ConvexHull, PaddedCubeIsTheBeveledCubeGrownByThePadding) {
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < 8; ++i) points.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
   const TriangleMesh padded = paddedConvexHull(points, 0.05);
   const auto [lo, hi] = padded.bounds();
   EXPECT_NEAR(lo.minCoeff(), -0.05, 1e-6);
   EXPECT_NEAR(hi.maxCoeff(), 1.05, 1e-6);
-  EXPECT_EQ(padded.vertices.size(), 8U);
   for (const auto& p : points) EXPECT_NEAR(insideDepth(padded, p), 0.05, 1e-6);
+  // Bevelled edges and corners: no vertex is farther than 1.13 x padding from the cube (a box
+  // grown per face would put its corners sqrt(3) x padding away).
+  for (const Eigen::Vector3d& v : padded.vertices) {
+    const Eigen::Vector3d outside = (v.cwiseMax(Eigen::Vector3d::Zero()) - v).cwiseMax(
+        v - v.cwiseMin(Eigen::Vector3d::Ones()));
+    EXPECT_LE(outside.norm(), 1.13 * 0.05) << v.transpose();
+  }
 }
 
 TEST(ConvexHull, PaddedHullKeepsThePaddingToConcaveMirroredAndRandomPoints) {
