@@ -181,9 +181,9 @@ std::string noCoverageReason(const PreparedScenario& p, const placement::Solutio
       "task.standoff, or every such configuration collides or is unstable" +
       solidTargetsHint(s);
   if (sol.poses_planned == 0 && sel.verified && sel.bound_pairs == 0) {
-    return "phase 'reachability relation': no target point lies in the map's reach bound of any "
-           "of the " +
-           poses + "; " + far;
+    return "phase 'reachability relation': no target point lies in the map's reach bound "
+           "(position and tool direction) of any of the " +
+           poses + "; " + far + ", or " + invalid.substr(std::string("likely cause: ").size());
   }
   if (sol.poses_planned == 0 && sel.verified) {
     return "phase 'verification': the map's reach bound allows " + std::to_string(sel.bound_pairs) +

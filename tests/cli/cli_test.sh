@@ -180,9 +180,14 @@ for mode in best paper; do
   check "plan far.yaml --mode $mode: exit 0 and the reachability phase named ($(cat "$tmp/err"))" \
     -- grep -q "^no target point covered: phase 'reachability relation': no target point" \
     "$tmp/out"
+  if [ "$mode" = best ]; then
+    check "plan far.yaml --mode best says 'no coverable point', not 'ILP -1'" -- \
+      grep -q "; no coverable point, 0 redundant dropped$" "$tmp/out"
+  fi
 done
 
-# A table top facing down, with a tight tolerance: reachable by position, never by a guard.
+# A table top facing down, with a tight tolerance: reachable by position, never by a guard (mode
+# best: never with a tool direction of the map either).
 cat >"$tmp/away.yaml" <<YAML
 robot: $src/robots/humanoid/robot.yaml
 targets: [{rectangle: {size: [0.3, 0.3]}, xyz: [0, 0, 0.9], rpy: [3.14159, 0, 0]}]
@@ -191,7 +196,7 @@ task: {normal_tolerance: 0.05}
 algorithm: {target_points: 20}
 reachability: {resolution: 0.1, samples: 20000}
 YAML
-for phase in "paper guard sampling" "best verification"; do
+for phase in "paper guard sampling" "best reachability relation"; do
   mode=${phase%% *}
   "$bin" plan "$tmp/away.yaml" --mode "$mode" --out "$tmp/away_$mode" >"$tmp/out" 2>&1
   check "plan away.yaml --mode $mode names phase '${phase#* }' ($(tail -n 3 "$tmp/out"))" -- \

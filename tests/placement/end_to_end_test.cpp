@@ -343,7 +343,8 @@ TEST(NoCoverageReason, NamesThePhaseThatCameUpEmpty) {
   };
   EXPECT_TRUE(startsWith(io::noCoverageReason(p, best),
                          "phase 'reachability relation': no target point lies in the map's reach "
-                         "bound of any of the 7 valid candidate poses; likely cause: "))
+                         "bound (position and tool direction) of any of the 7 valid candidate "
+                         "poses; likely cause: "))
       << io::noCoverageReason(p, best);
   best.selection.bound_pairs = 40;
   best.selection.pairs_checked = 12;
