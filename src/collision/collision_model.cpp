@@ -132,9 +132,9 @@ std::shared_ptr<fcl::CollisionGeometryd> paddedGeometry(const RobotShape& shape,
     case robot::ShapeType::kBox: {
       std::vector<Eigen::Vector3d> corners;
       for (int k = 0; k < 8; ++k) {
-        corners.push_back(0.5 * shape.size.cwiseProduct(
-                                    Eigen::Vector3d((k & 1) != 0 ? 1 : -1, (k & 2) != 0 ? 1 : -1,
-                                                    (k & 4) != 0 ? 1 : -1)));
+        corners.push_back(
+            0.5 * shape.size.cwiseProduct(Eigen::Vector3d(
+                      (k & 1) != 0 ? 1 : -1, (k & 2) != 0 ? 1 : -1, (k & 4) != 0 ? 1 : -1)));
       }
       const geometry::TriangleMesh hull = geometry::paddedConvexHull(corners, pad);
       planes = planesOf(hull);
@@ -147,7 +147,7 @@ std::shared_ptr<fcl::CollisionGeometryd> paddedGeometry(const RobotShape& shape,
     case robot::ShapeType::kMesh: {
       const auto& bvh = static_cast<const Bvh&>(*shape.geometry);
       std::vector<Eigen::Vector3d> points(bvh.vertices, bvh.vertices + bvh.num_vertices);
-      const geometry::TriangleMesh hull = geometry::paddedConvexHull(points, pad);
+      const geometry::TriangleMesh hull = geometry::paddedConvexHull(points, pad, false);
       planes = planesOf(hull);
       return makeBvh(hull);
     }

@@ -122,7 +122,8 @@ TriangleMesh convexHull(const std::vector<Eigen::Vector3d>& points) {
   return mesh;
 }
 
-TriangleMesh paddedConvexHull(const std::vector<Eigen::Vector3d>& points, double padding) {
+TriangleMesh paddedConvexHull(const std::vector<Eigen::Vector3d>& points, double padding,
+                              bool bevels) {
   if (!(padding >= 0.0) || !std::isfinite(padding)) {
     throw InvalidArgument("paddedConvexHull: expected a finite padding >= 0, got " +
                           std::to_string(padding));
@@ -148,7 +149,7 @@ TriangleMesh paddedConvexHull(const std::vector<Eigen::Vector3d>& points, double
   // Bevels: the 20 edge and corner directions of the 26-DOP (the frame's axes are the others).
   // A box's padded form would reach sqrt(3) x padding out at its corners and sqrt(2) x at its
   // edges; with them it reaches about 1.1 x padding out everywhere.
-  for (int x = -1; x <= 1; ++x) {
+  for (int x = -1; x <= 1 && bevels; ++x) {
     for (int y = -1; y <= 1; ++y) {
       for (int z = -1; z <= 1; ++z) {
         if (std::abs(x) + std::abs(y) + std::abs(z) >= 2) {
