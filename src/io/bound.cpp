@@ -62,6 +62,7 @@ std::uint64_t relationKey(const PreparedScenario& p, const placement::VerifySett
   h.value(vs.reach_dilation);
   h.value(vs.ik.max_attempts);
   h.value(vs.ik.max_iterations);
+  if (vs.ik.stall_window > 0) h.value(vs.ik.stall_window);
   h.value(static_cast<int>(vs.effort));
   const auto& grid = p.map->grid();
   h.value(grid.resolution);

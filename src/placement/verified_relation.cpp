@@ -198,6 +198,7 @@ namespace {
 VerifySettings effective(VerifySettings s) {
   if (s.effort == VerifyEffort::kExhaustive) {
     s.ik.max_attempts = std::max(s.ik.max_attempts, kExhaustiveIkAttempts);
+    s.ik.stall_window = 0;
     s.oriented_bound = false;  // the reference checks every pair the position bound allows
   }
   return s;

@@ -82,12 +82,17 @@ bool IkSolver::attempt(RobotData& data, const IkTarget& target, Eigen::VectorXd&
   int m = residual(data, target, e, A_, pos_err, ori_err);
   double cost = e.head(m).squaredNorm();
   double lambda = settings_.initial_damping;
+  double window_cost = cost;
   for (int it = 0; it < settings_.max_iterations; ++it) {
     ++r.iterations;
     r.position_error = pos_err;
     r.orientation_error = ori_err;
     if (pos_err <= settings_.position_tolerance && ori_err <= settings_.orientation_tolerance) {
       return true;
+    }
+    if (settings_.stall_window > 0 && it > 0 && it % settings_.stall_window == 0) {
+      if (cost > settings_.stall_ratio * window_cost) break;
+      window_cost = cost;
     }
     H_.noalias() = A_.topRows(m).transpose() * A_.topRows(m);
     g_.noalias() = A_.topRows(m).transpose() * e.head(m);

@@ -91,6 +91,46 @@ TEST(Ik, UnreachableTargetIsAStatusNotAnException) {
   EXPECT_NEAR(r.position_error, 3.5, 1e-3);  // best effort: arm stretched towards the target
 }
 
+TEST(Ik, TheStallTestGivesUpOnUnreachableTargetsAndKeepsReachableOnes) {
+  // The spatial arm, with and without the stall test: reachable targets are solved about as
+  // often, and an out-of-reach target costs far fewer iterations.
+  const RobotModel model(testing::spatialArm());
+  const RoundTrip plain = roundTrip(model, IkTaskKind::kPositionAxis, 300, 5);
+  RobotData data(model);
+  IkSolver stalling(model, IkSettings{.max_iterations = 40, .max_attempts = 4, .stall_window = 8});
+  IkSolver full(model, IkSettings{.max_iterations = 40, .max_attempts = 4});
+  Rng rng(3);
+  int solved_stall = 0;
+  int solved_full = 0;
+  Eigen::VectorXd q;
+  for (int i = 0; i < 300; ++i) {
+    randomConfiguration(model, rng, q);
+    toolForwardKinematics(model, data, q);
+    IkTarget t;
+    t.kind = IkTaskKind::kPositionAxis;
+    t.p_BT = data.X_BT.translation();
+    t.direction_B = data.X_BT.linear() * model.tool().axis_T;
+    t.axis_tolerance = 0.1;
+    Rng a(100 + static_cast<std::uint64_t>(i));
+    Rng b(100 + static_cast<std::uint64_t>(i));
+    solved_stall += stalling.solve(data, t, model.transport(), a).ok() ? 1 : 0;
+    solved_full += full.solve(data, t, model.transport(), b).ok() ? 1 : 0;
+  }
+  EXPECT_GE(solved_stall, solved_full * 97 / 100) << solved_stall << " vs " << solved_full;
+  EXPECT_GE(plain.solved, plain.total * 97 / 100);
+  IkTarget far;
+  far.kind = IkTaskKind::kPosition;
+  far.p_BT = Eigen::Vector3d(5.0, 0.0, 0.0);
+  Rng c(1);
+  Rng d(1);
+  const IkResult r_stall = stalling.solve(data, far, model.transport(), c);
+  const IkResult r_full = full.solve(data, far, model.transport(), d);
+  EXPECT_FALSE(r_stall.ok());
+  EXPECT_FALSE(r_full.ok());
+  EXPECT_LT(r_stall.iterations * 2, r_full.iterations)
+      << r_stall.iterations << " vs " << r_full.iterations;
+}
+
 TEST(Ik, RejectedSolutionsRestartAndReportRejection) {
   const RobotModel model(testing::planar2R(1.0, 0.5));
   RobotData data(model);

@@ -66,8 +66,10 @@ inline constexpr int kExhaustiveIkAttempts = 30;
 /// Settings of the verified relation.
 struct VerifySettings {
   /// IK budget per pair (the guard sampler's budget by default): the attempts from the transport
-  /// configuration and random restarts, after those seeded from neighbouring witnesses.
-  robot::IkSettings ik{.max_iterations = 40, .max_attempts = 4};
+  /// configuration and random restarts, after those seeded from neighbouring witnesses; with the
+  /// stall test on (an attempt stops once its cost falls by less than half in 8 iterations; off
+  /// in the exhaustive effort).
+  robot::IkSettings ik{.max_iterations = 40, .max_attempts = 4, .stall_window = 8};
   int reach_dilation = 1;      ///< voxels of ReachBound's dilation
   bool oriented_bound = true;  ///< the reach bound also checks the tool-axis direction bins
   VerifyEffort effort = VerifyEffort::kDefault;

@@ -34,6 +34,11 @@ struct IkSettings {
   double orientation_tolerance = 1e-3;
   double initial_damping = 1e-3;  ///< lambda^2 of the damped least squares step
   double max_step = 0.5;          ///< largest joint change per iteration (rad or m)
+  /// Stall test, off at 0: an attempt gives up once its cost has fallen by less than
+  /// stall_ratio over the last stall_window iterations (a target out of reach creeps towards a
+  /// local minimum; the verified relation uses it, guard sampling does not).
+  int stall_window = 0;
+  double stall_ratio = 0.5;  ///< in (0, 1): the cost must fall below this fraction per window
 };
 
 /// Outcome of a solve.
