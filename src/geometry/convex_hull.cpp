@@ -133,9 +133,10 @@ TriangleMesh paddedConvexHull(const std::vector<Eigen::Vector3d>& points, double
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& p : points) c += p;
   c /= static_cast<double>(points.size());
-  // Half-spaces n . (x - c) <= h: h from the points themselves plus the padding (a relative
-  // margin keeps the rounding of the dual hulls below inside the guarantee).
-  const double pad = padding * (1.0 + 1e-9) + 1e-12;
+  // Half-spaces n . (x - c) <= h: h from the points themselves plus the padding, and a margin
+  // (1e-6 relative + 1 nm) that keeps the rounding of the dual hulls below, which depends on the
+  // compiler's floating-point code (1e-10 m seen with clang -O1), inside the guarantee.
+  const double pad = padding * (1.0 + 1e-6) + 1e-9;
   std::vector<Eigen::Vector3d> dual;
   // Planes of the hull with facets merged within a tenth of the padding (Qhull C-n): a fine
   // mesh's hull has a plane per triangle pair (600 on a Fetch arm link), the merged one about

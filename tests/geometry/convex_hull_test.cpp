@@ -101,7 +101,8 @@ TEST(ConvexHull, PaddedHullKeepsThePaddingToConcaveMirroredAndRandomPoints) {
 TEST(ConvexHull, FlatInputIsJoggledAndBadInputIsAnError) {
   std::vector<Eigen::Vector3d> flat = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   const TriangleMesh padded = paddedConvexHull(flat, 0.01);
-  for (const auto& p : flat) EXPECT_GE(insideDepth(padded, p), 0.01 * (1.0 - 1e-6));
+  // Qhull joggles flat input (QJ), so the hull's corners are exact only to about 1e-8 m.
+  for (const auto& p : flat) EXPECT_GE(insideDepth(padded, p), 0.01 - 1e-6);
   EXPECT_THROW(convexHull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), InvalidArgument);
   std::vector<Eigen::Vector3d> bad = flat;
   bad.emplace_back(std::nan(""), 0, 0);
