@@ -116,9 +116,8 @@ bool insidePaddedHull(const fcl::CollisionObjectd& robot, const RobotShape& shap
   const Eigen::Isometry3d X_SE(robot.getTransform().inverse() * env.getTransform());
   for (int v = 0; v < bvh->num_vertices; ++v) {
     const Eigen::Vector3d p = X_SE * bvh->vertices[v];
-    if (std::all_of(shape.planes.begin(), shape.planes.end(), [&](const Eigen::Vector4d& pl) {
-          return pl.head<3>().dot(p) <= pl[3];
-        })) {
+    if (std::all_of(shape.planes.begin(), shape.planes.end(),
+                    [&](const Eigen::Vector4d& pl) { return pl.head<3>().dot(p) <= pl[3]; })) {
       return true;
     }
   }

@@ -174,8 +174,8 @@ TEST(Padding, ASmallObjectInsideAPaddedMeshHullIsFound) {
         << z;
     EXPECT_EQ(r.first, "l2");
   }
-  const CollisionModel far(robot, {boxAt("pebble", {0.004, 0.004, 0.004}, translation(0.8, 0, 1.06))},
-                           s);
+  const CollisionModel far(robot,
+                           {boxAt("pebble", {0.004, 0.004, 0.004}, translation(0.8, 0, 1.06))}, s);
   CollisionData data(far);
   EXPECT_EQ(environmentContact(far, data, rd, Eigen::Isometry3d::Identity()),
             EnvironmentContact::kNone);

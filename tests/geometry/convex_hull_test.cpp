@@ -62,8 +62,8 @@ TEST(ConvexHull, PaddedCubeIsTheBeveledCubeGrownByThePadding) {
   // Bevelled edges and corners: no vertex is farther than 1.13 x padding from the cube (a box
   // grown per face would put its corners sqrt(3) x padding away).
   for (const Eigen::Vector3d& v : padded.vertices) {
-    const Eigen::Vector3d outside = (v.cwiseMax(Eigen::Vector3d::Zero()) - v).cwiseMax(
-        v - v.cwiseMin(Eigen::Vector3d::Ones()));
+    const Eigen::Vector3d outside =
+        (v.cwiseMax(Eigen::Vector3d::Zero()) - v).cwiseMax(v - v.cwiseMin(Eigen::Vector3d::Ones()));
     EXPECT_LE(outside.norm(), 1.13 * 0.05) << v.transpose();
   }
 }
