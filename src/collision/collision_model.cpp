@@ -196,15 +196,13 @@ void buildPadding(const robot::RobotModel& model, const PaddingSettings& pad,
   for (const double clearance : values) {
     EnvironmentGroup g;
     g.clearance = clearance;
-    for (std::size_t o = 0; o < env.objects.size(); ++o) {
-      if (env.object_padding[o] == clearance) g.objects.push_back(static_cast<int>(o));
-    }
     if (values.size() == 1) {
       g.manager = env.manager.get();
     } else {
       g.own_manager = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
-      for (int o : g.objects)
-        g.own_manager->registerObject(env.objects[static_cast<std::size_t>(o)].get());
+      for (std::size_t o = 0; o < env.objects.size(); ++o) {
+        if (env.object_padding[o] == clearance) g.own_manager->registerObject(env.objects[o].get());
+      }
       g.own_manager->setup();
       g.manager = g.own_manager.get();
     }
@@ -223,7 +221,6 @@ void buildPadding(const robot::RobotModel& model, const PaddingSettings& pad,
         padded.aabb_half_S = 0.5 * (box.max_ - box.min_);
         it = made.emplace(key, static_cast<int>(env.padded.size())).first;
         env.padded.push_back(std::move(padded));
-        env.padded_source.push_back(static_cast<int>(s));
         env.padded_amount.push_back(v);
         env.padded_prototypes.push_back(std::move(proto));
       }

@@ -45,8 +45,7 @@ struct CollisionModel::Robot {
 
 /// Environment items of one clearance value, and the form each robot shape is checked in.
 struct EnvironmentGroup {
-  double clearance = 0.0;    ///< padding of the non-end-effector shapes against these items (m)
-  std::vector<int> objects;  ///< environment object indices
+  double clearance = 0.0;  ///< padding of the non-end-effector shapes against these items (m)
   /// Broadphase tree over the group (null: the group is every object, use Environment::manager).
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> own_manager;
   fcl::DynamicAABBTreeCollisionManagerd* manager = nullptr;
@@ -65,7 +64,6 @@ struct CollisionModel::Environment {
   std::vector<EnvironmentGroup> groups;  ///< by clearance, ascending; one group without padding
   /// Padded robot shapes (link, frame and AABB as the source shape; padded geometry).
   std::vector<RobotShape> padded;
-  std::vector<int> padded_source;     ///< robot shape each padded shape pads
   std::vector<double> padded_amount;  ///< its padding (m)
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> padded_prototypes;
   std::vector<int> end_effector;    ///< link indices padded by PaddingSettings::tool
