@@ -52,8 +52,10 @@ void addBoundCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("SCENARIO", opts->scenario, "scenario YAML")->required();
   cmd->add_option("--seed", opts->seed, "random seed (default: the scenario's)")->check(kSeedCheck);
   cmd->add_option("--coverage", opts->coverage,
-                  "also solve for this fraction of all target points, in (0, 1]");
-  cmd->add_option("--time-limit", opts->time_limit, "CBC time limit per solve (s)");
+                  "also solve for this fraction of all target points, in (0, 1]")
+      ->check(kCoverageCheck);
+  cmd->add_option("--time-limit", opts->time_limit, "CBC time limit per solve (s)")
+      ->check(kTimeLimitCheck);
   cmd->add_option("--threads", opts->threads, "worker threads (0: all cores)")
       ->check(kThreadsCheck);
   cmd->add_option("--effort", opts->effort,

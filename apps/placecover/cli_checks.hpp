@@ -50,6 +50,42 @@ inline const CLI::Validator kThreadsCheck = decimalIn(
 inline const CLI::Validator kSamplesCheck = decimalIn(
     1, [] { return limits::kMaxSamples; }, "a sample count");
 
+/// --runs (evaluate): 1..limits::kMaxRuns.
+inline const CLI::Validator kRunsCheck = decimalIn(
+    1, [] { return limits::kMaxRuns; }, "a run count");
+
+/// A finite decimal number in [@p lo, @p hi] ((@p lo, @p hi] when @p lo_open); the message is
+/// "expected NOUN in [LO, HI] (UNIT; docs/limits.md), got 'TEXT'".
+inline CLI::Validator numberIn(double lo, double hi, bool lo_open, const std::string& noun,
+                               const std::string& unit) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double v = 0.0;
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(v) &&
+            (lo_open ? v > lo : v >= lo) && v <= hi) {
+          return {};
+        }
+        std::ostringstream msg;
+        msg << "expected " << noun << " in " << (lo_open ? "(" : "[") << lo << ", " << hi << "] ("
+            << (unit.empty() ? "" : unit + "; ") << "docs/limits.md), got '"
+            << limits::printable(text) << "'";
+        return msg.str();
+      },
+      noun);
+}
+
+/// --coverage (evaluate, bound): a fraction in (0, 1] (NaN is refused: CLI::Range let it pass).
+inline const CLI::Validator kCoverageCheck = numberIn(0.0, 1.0, true, "a fraction", "");
+
+/// --time-limit (bound): (0, limits::kMaxTimeLimit] s.
+inline const CLI::Validator kTimeLimitCheck =
+    numberIn(0.0, limits::kMaxTimeLimit, true, "a time limit", "s");
+
+/// A coordinate (reachmap slice --at): within +-limits::kMaxCoordinate m.
+inline const CLI::Validator kCoordinateCheck =
+    numberIn(-limits::kMaxCoordinate, limits::kMaxCoordinate, false, "a coordinate", "m");
+
 /// --resolution (reachmap build): a finite number >= limits::kMinResolution (m), so that the
 /// tool positions of any robot within +-1 km fall into the voxel key range (no empty map).
 inline const CLI::Validator kResolutionCheck(

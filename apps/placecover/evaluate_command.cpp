@@ -53,23 +53,6 @@ std::string fig8Csv(const nlohmann::json& summary) {
   return out;
 }
 
-// --runs: a whole number >= 1 (CLI::PositiveNumber's message prints DBL_MAX's 309 digits).
-const CLI::Validator kRunsCheck(
-    [](std::string& value) -> std::string {
-      std::size_t used = 0;
-      long long n = 0;
-      try {
-        n = std::stoll(value, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != value.size() || n < 1) {
-        return "expected a whole number >= 1, got '" + value + "'";
-      }
-      return {};
-    },
-    "INT>=1");
-
 void printTable(const nlohmann::json& summary, const std::vector<io::RunMetrics>& runs) {
   std::printf("\n%-32s %14s %14s\n", "metric", "mean", "std");
   for (const auto& field : io::fieldsOf(runs)) {
@@ -94,7 +77,7 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"paper", "best"}));
   cmd->add_option("--coverage", opts->coverage,
                   "coverage target of placements_at_coverage and the bound, in (0, 1]")
-      ->check(CLI::Range(1e-9, 1.0));
+      ->check(kCoverageCheck);
   cmd->add_flag("--bound", opts->bound,
                 "also compute the set-cover optimum per run (placecover bound; cached)");
   cmd->add_option("--out", opts->out, "output folder (default: out/<scenario name>-eval)");

@@ -78,7 +78,9 @@ void addSlice(CLI::App& parent, int& exit_code) {
   cmd->add_option("--axis", axis, "axis the cut is perpendicular to")
       ->capture_default_str()
       ->check(CLI::IsMember({"x", "y", "z"}));
-  cmd->add_option("--at", at, "coordinate of the cut along the axis (m, base frame)")->required();
+  cmd->add_option("--at", at, "coordinate of the cut along the axis (m, base frame)")
+      ->required()
+      ->check(kCoordinateCheck);
   cmd->add_option("--out,-o", out, "picture file (.svg or .png)")->required();
   cmd->callback([&exit_code] {
     const auto map = reachability::loadMap(file);

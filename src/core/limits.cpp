@@ -46,8 +46,9 @@ void checkStat(const std::filesystem::path& path, const struct stat& st, std::ui
                    "cannot open " + std::string(what) + " (" + std::strerror(err) + ")");
 }
 
-// Length of the valid UTF-8 sequence of a non-ASCII lead byte at s[i] (0: invalid).
-std::size_t utf8Length(std::string_view s, std::size_t i) {
+// Length of the valid UTF-8 sequence of a non-ASCII lead byte at s[i] (0: invalid; also for a
+// C1 control character unless @p allow_c1).
+std::size_t utf8Length(std::string_view s, std::size_t i, bool allow_c1 = false) {
   const auto c = static_cast<unsigned char>(s[i]);
   std::size_t n = 0;
   unsigned min = 0;
@@ -70,7 +71,7 @@ std::size_t utf8Length(std::string_view s, std::size_t i) {
     if ((b & 0xC0U) != 0x80U) return 0;
     cp = (cp << 6U) | (b & 0x3FU);
   }
-  const bool c1_control = cp >= 0x80U && cp < 0xA0U;
+  const bool c1_control = !allow_c1 && cp >= 0x80U && cp < 0xA0U;
   if (cp < min || cp > 0x10FFFFU || (cp >= 0xD800U && cp <= 0xDFFFU) || c1_control) return 0;
   return n;
 }
@@ -122,6 +123,41 @@ std::string formatBytes(double bytes) {
     std::snprintf(buf, sizeof(buf), "%.1f %s", bytes, kUnits[u]);
   }
   return buf;
+}
+
+std::size_t firstInvalidUtf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    if (static_cast<unsigned char>(text[i]) < 0x80U) {
+      ++i;
+      continue;
+    }
+    const std::size_t n = utf8Length(text, i, true);
+    if (n == 0) return i;
+    i += n;
+  }
+  return std::string_view::npos;
+}
+
+void checkUtf8(std::string_view text, const std::string& file) {
+  const std::size_t bad = firstInvalidUtf8(text);
+  const std::size_t at = std::min(bad, text.find('\0'));
+  if (at == std::string_view::npos) return;
+  const auto starts = [&](std::string_view bom) { return text.substr(0, bom.size()) == bom; };
+  using namespace std::string_view_literals;
+  std::string why;
+  if (starts("\xFF\xFE\0\0"sv) || starts("\0\0\xFE\xFF"sv)) {
+    why = "a UTF-32 byte order mark";
+  } else if (starts("\xFF\xFE"sv) || starts("\xFE\xFF"sv)) {
+    why = "a UTF-16 byte order mark";
+  } else if (text[at] == '\0') {
+    why = "a NUL byte at offset " + std::to_string(at) + " (UTF-16 or binary?)";
+  } else {
+    char byte[8];
+    std::snprintf(byte, sizeof(byte), "0x%02X",
+                  static_cast<unsigned>(static_cast<unsigned char>(text[at])));
+    why = "byte " + std::string(byte) + " at offset " + std::to_string(at) + " is not valid UTF-8";
+  }
+  throw ParseError(file, "not UTF-8 text: " + why + " (save it as UTF-8; docs/limits.md)");
 }
 
 std::string printable(std::string_view text) {

@@ -9,10 +9,18 @@
 namespace placecover::io {
 
 namespace {
+// Joint values, coupling factors and offsets (rad or m, or a plain factor): within the URDF
+// joint-limit range.
+constexpr NumberRange kJointValueRange{-limits::kMaxJointLimit, limits::kMaxJointLimit};
+// A mass (kg): [0, limits::kMaxMass].
+constexpr NumberRange kMassRange{0.0, limits::kMaxMass, false, "kg"};
+// The stability margin (m): [0, limits::kMaxLength].
+constexpr NumberRange kMarginRange{0.0, limits::kMaxLength, false, "m"};
+
 std::vector<std::pair<std::string, double>> readJointValues(const YamlNode& n) {
   std::vector<std::pair<std::string, double>> out;
   if (!n.isMap()) n.fail("expected a mapping of joint name to value");
-  for (const auto& k : n.keys()) out.emplace_back(k, n[k].asDouble());
+  for (const auto& k : n.keys()) out.emplace_back(k, n[k].asDoubleIn(kJointValueRange));
   return out;
 }
 
@@ -56,16 +64,13 @@ robot::Shape readToolGeometry(const YamlNode& g) {
   if (kinds != 1) g.fail("needs exactly one of 'box', 'cylinder' or 'sphere'");
   robot::Shape shape;
   const auto positiveValue = [](const YamlNode& n, const std::string& key) {
-    const double v = n[key].asDouble();
-    if (!(v > 0.0)) n[key].fail("must be > 0, got " + std::to_string(v));
-    return v;
+    return n[key].asDoubleIn(kLengthRange);
   };
   if (g.has("box")) {
     const YamlNode b = g["box"];
     b.allowOnly({"size"});
     shape.type = robot::ShapeType::kBox;
-    shape.size = b["size"].asVector3();
-    if ((shape.size.array() <= 0.0).any()) b["size"].fail("every extent must be > 0");
+    shape.size = b["size"].asVector3In(kLengthRange);
   } else if (g.has("cylinder")) {
     const YamlNode c = g["cylinder"];
     c.allowOnly({"radius", "length"});
@@ -77,8 +82,8 @@ robot::Shape readToolGeometry(const YamlNode& g) {
     shape.type = robot::ShapeType::kSphere;
     shape.size = Eigen::Vector3d(positiveValue(sp, "radius"), 0.0, 0.0);
   }
-  shape.X_LS =
-      geometry::poseFromXyzRpy(g.getVector3("xyz", Eigen::Vector3d::Zero()), g.getRpy("rpy"));
+  shape.X_LS = geometry::poseFromXyzRpy(
+      g.getVector3In("xyz", Eigen::Vector3d::Zero(), kCoordinateRange), g.getRpy("rpy"));
   return shape;  // X_LS in the tool frame here; the caller puts it in the link frame
 }
 }  // namespace
@@ -104,9 +109,9 @@ std::shared_ptr<const robot::RobotModel> loadRobotConfig(const std::filesystem::
   const YamlNode tool = root["tool"];
   tool.allowOnly({"link", "xyz", "rpy", "axis", "geometry"});
   d.tool_link = tool["link"].asString();
-  d.X_LT =
-      geometry::poseFromXyzRpy(tool.getVector3("xyz", Eigen::Vector3d::Zero()), tool.getRpy("rpy"));
-  d.tool_axis_T = tool.getVector3("axis", Eigen::Vector3d::UnitZ());
+  d.X_LT = geometry::poseFromXyzRpy(
+      tool.getVector3In("xyz", Eigen::Vector3d::Zero(), kCoordinateRange), tool.getRpy("rpy"));
+  d.tool_axis_T = tool.getVector3In("axis", Eigen::Vector3d::UnitZ(), kCoordinateRange);
   if (tool.has("geometry")) {
     // An extra collision shape of the tool link (so the ACM, the environment checks and the
     // robot hash treat it as link geometry). An unknown link is reported by RobotModel.
@@ -131,7 +136,7 @@ std::shared_ptr<const robot::RobotModel> loadRobotConfig(const std::filesystem::
       robot::JointCoupling jc;
       jc.joint = c["joint"].asString();
       jc.terms = readJointValues(c["terms"]);
-      jc.offset = c.getDouble("offset", 0.0);
+      jc.offset = c.getDoubleIn("offset", 0.0, kJointValueRange);
       d.couplings.push_back(std::move(jc));
     }
   }
@@ -139,16 +144,16 @@ std::shared_ptr<const robot::RobotModel> loadRobotConfig(const std::filesystem::
     const YamlNode poly = root["support_polygon"];
     if (!poly.isSequence()) poly.fail("expected a list of [x, y] points");
     for (std::size_t i = 0; i < poly.size(); ++i) {
-      d.support_polygon.push_back(poly.at(i).asVector2());
+      d.support_polygon.push_back(poly.at(i).asVector2In(kCoordinateRange));
     }
   }
-  d.stability_margin = root.getDouble("stability_margin", 0.0);
+  d.stability_margin = root.getDoubleIn("stability_margin", 0.0, kMarginRange);
   if (root.has("payload")) {
     const YamlNode p = root["payload"];
     p.allowOnly({"mass", "link", "xyz"});
-    d.payload_mass = p["mass"].asDouble();
+    d.payload_mass = p["mass"].asDoubleIn(kMassRange);
     d.payload_link = p.getString("link", d.tool_link);
-    d.payload_p_LC = p.getVector3("xyz", Eigen::Vector3d::Zero());
+    d.payload_p_LC = p.getVector3In("xyz", Eigen::Vector3d::Zero(), kCoordinateRange);
   }
   if (root.has("srdf")) {
     auto pairs = robot::loadSrdfDisabledCollisions(dir / root["srdf"].asString());

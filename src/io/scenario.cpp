@@ -19,13 +19,33 @@ namespace placecover::io {
 namespace {
 
 Eigen::Isometry3d readPose(const YamlNode& n) {
-  return geometry::poseFromXyzRpy(n.getVector3("xyz", Eigen::Vector3d::Zero()), n.getRpy("rpy"));
+  return geometry::poseFromXyzRpy(n.getVector3In("xyz", Eigen::Vector3d::Zero(), kCoordinateRange),
+                                  n.getRpy("rpy"));
 }
 
-double positive(const YamlNode& n, const std::string& key, double fallback) {
-  const double v = n.getDouble(key, fallback);
-  if (!(v > 0.0)) n[key].fail("must be > 0, got " + std::to_string(v));
-  return v;
+// `scale` of a scenario mesh: every factor finite, non-zero and at most limits::kMaxMeshScale in
+// magnitude (a negative one mirrors).
+Eigen::Vector3d readMeshScale(const YamlNode& n) {
+  if (!n.has("scale")) return Eigen::Vector3d::Ones();
+  const YamlNode sc = n["scale"];
+  const Eigen::Vector3d scale = sc.asVector3In({-limits::kMaxMeshScale, limits::kMaxMeshScale});
+  for (int i = 0; i < 3; ++i) {
+    if (scale[i] == 0.0) sc.at(static_cast<std::size_t>(i)).fail("must not be 0");
+  }
+  return scale;
+}
+
+// A scaled scenario mesh reaches at most limits::kMaxLength from its frame (so that, posed within
+// kCoordinateRange, every vertex stays within 2 x 10 km: no overflow in the distance queries).
+void checkMeshReach(const YamlNode& n, const geometry::TriangleMesh& mesh) {
+  double reach = 0.0;
+  for (const auto& v : mesh.vertices) reach = std::max(reach, v.cwiseAbs().maxCoeff());
+  if (reach > limits::kMaxLength) {
+    std::ostringstream what;
+    what << "the scaled mesh reaches " << reach << " m from its frame, above the limit of "
+         << limits::kMaxLength << " m (docs/limits.md)";
+    n["mesh"].fail(what.str());
+  }
 }
 
 int atLeast(const YamlNode& n, const std::string& key, int fallback, int lo) {
@@ -86,18 +106,16 @@ geometry::TriangleMesh readShape(const YamlNode& n, bool allow_rectangle) {
   if (n.has("box")) {
     const YamlNode b = n["box"];
     b.allowOnly({"size"});
-    const Eigen::Vector3d size = b["size"].asVector3();
-    if ((size.array() <= 0.0).any()) b["size"].fail("every extent must be > 0");
-    mesh = geometry::makeBox(size);
+    mesh = geometry::makeBox(b["size"].asVector3In(kLengthRange));
   } else if (n.has("mesh")) {
     const auto file = n.dir() / n["mesh"].asString();
-    mesh = geometry::loadMesh(file, n.getVector3("scale", Eigen::Vector3d::Ones()));
+    mesh = geometry::loadMesh(file, readMeshScale(n));
+    checkMeshReach(n, mesh);
   } else {
     if (!allow_rectangle) n.fail("'rectangle' is only allowed for targets");
     const YamlNode r = n["rectangle"];
     r.allowOnly({"size"});
-    const Eigen::Vector2d size = r["size"].asVector2();
-    if ((size.array() <= 0.0).any()) r["size"].fail("both extents must be > 0");
+    const Eigen::Vector2d size = r["size"].asVector2In(kLengthRange);
     const double hx = size.x() / 2;
     const double hy = size.y() / 2;
     mesh.vertices = {{-hx, -hy, 0}, {hx, -hy, 0}, {hx, hy, 0}, {-hx, hy, 0}};
@@ -179,6 +197,15 @@ void readTargets(const YamlNode& root, Scenario& s) {
   for (auto& m : solid) s.environment.push_back(std::move(m));
 }
 
+// One [x, y, yaw] of placements.poses: x and y in kCoordinateRange, yaw in kAngleRange.
+Eigen::Vector3d readPlanarPose(const YamlNode& n) {
+  if (!n.isSequence() || n.size() != 3) n.fail("expected a list of 3 numbers");
+  const Eigen::Vector3d v(n.at(0).asDoubleIn(kCoordinateRange),
+                          n.at(1).asDoubleIn(kCoordinateRange), n.at(2).asDoubleIn(kAngleRange));
+  n.warnIfDegrees(v.z());
+  return v;
+}
+
 void readPlacements(const YamlNode& root, Scenario& s) {
   const YamlNode p = root["placements"];
   p.allowOnly({"poses", "grid"});
@@ -189,8 +216,7 @@ void readPlacements(const YamlNode& root, Scenario& s) {
       poses.fail(poseLimit(static_cast<double>(poses.size())));
     }
     for (std::size_t i = 0; i < poses.size(); ++i) {
-      const Eigen::Vector3d v = poses.at(i).asVector3();
-      poses.at(i).warnIfDegrees(v.z());
+      const Eigen::Vector3d v = readPlanarPose(poses.at(i));
       s.explicit_poses.push_back(geometry::planarPose(v.x(), v.y(), v.z()));
     }
   }
@@ -201,12 +227,12 @@ void readPlacements(const YamlNode& root, Scenario& s) {
       const YamlNode g = grid.at(i);
       g.allowOnly({"min", "max", "spacing", "yaw_count", "yaw_offset"});
       placement::GroundRegion r;
-      r.min = g["min"].asVector2();
-      r.max = g["max"].asVector2();
+      r.min = g["min"].asVector2In(kCoordinateRange);
+      r.max = g["max"].asVector2In(kCoordinateRange);
       if ((r.max.array() < r.min.array()).any()) g["max"].fail("must be >= min on both axes");
-      r.spacing = positive(g, "spacing", 1.0);
+      r.spacing = g.getDoubleIn("spacing", 1.0, kLengthRange);
       r.yaw_count = atLeast(g, "yaw_count", 8, 1);
-      r.yaw_offset = g.getDouble("yaw_offset", 0.0);
+      r.yaw_offset = g.getDoubleIn("yaw_offset", 0.0, kAngleRange);
       if (g.has("yaw_offset")) g["yaw_offset"].warnIfDegrees(r.yaw_offset);
       s.regions.push_back(r);
       if (candidatePoseCount(s) > static_cast<double>(limits::kMaxCandidatePoses)) {

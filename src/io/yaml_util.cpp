@@ -216,6 +216,9 @@ YamlNode YamlNode::loadFile(const std::filesystem::path& file) {
 }
 
 YamlNode YamlNode::loadText(const std::string& text, const std::string& file) {
+  // yaml-cpp reads UTF-16 and UTF-32 too, but the text is kept (solution.json records it) and
+  // its strings name things in UTF-8 output: one encoding, checked first.
+  limits::checkUtf8(text, file);
   YAML::Node root;
   try {
     checkDocuments(text, file);
@@ -252,7 +255,7 @@ void YamlNode::warnIfDegrees(double value_rad) const {
 Eigen::Vector3d YamlNode::getRpy(const std::string& key) const {
   if (!has(key)) return Eigen::Vector3d::Zero();
   const YamlNode n = (*this)[key];
-  Eigen::Vector3d rpy = n.asVector3();
+  Eigen::Vector3d rpy = n.asVector3In(kAngleRange);
   for (int i = 0; i < 3; ++i) {
     if (std::abs(rpy[i]) > 2.0 * std::numbers::pi + 1e-9) {
       n.warnIfDegrees(rpy[i]);
@@ -370,6 +373,44 @@ Eigen::Vector3d YamlNode::asVector3() const {
 Eigen::Vector2d YamlNode::asVector2() const {
   if (!node_.IsSequence() || node_.size() != 2) fail("expected a list of 2 numbers");
   return {at(0).asDouble(), at(1).asDouble()};
+}
+
+namespace {
+// "12", "0.25", "1e+300": the shortest text that reads back as the value (6 significant digits).
+std::string numberText(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+}  // namespace
+
+double YamlNode::asDoubleIn(const NumberRange& r) const {
+  const double v = asDouble();
+  if (!r.contains(v)) {
+    const std::string unit = *r.unit != '\0' ? std::string(r.unit) + "; " : std::string();
+    fail("must be in " + std::string(r.lo_open ? "(" : "[") + numberText(r.lo) + ", " +
+         numberText(r.hi) + "] (" + unit + "docs/limits.md), got " + numberText(v));
+  }
+  return v;
+}
+
+Eigen::Vector3d YamlNode::asVector3In(const NumberRange& r) const {
+  if (!node_.IsSequence() || node_.size() != 3) fail("expected a list of 3 numbers");
+  return {at(0).asDoubleIn(r), at(1).asDoubleIn(r), at(2).asDoubleIn(r)};
+}
+
+Eigen::Vector2d YamlNode::asVector2In(const NumberRange& r) const {
+  if (!node_.IsSequence() || node_.size() != 2) fail("expected a list of 2 numbers");
+  return {at(0).asDoubleIn(r), at(1).asDoubleIn(r)};
+}
+
+double YamlNode::getDoubleIn(const std::string& key, double fallback, const NumberRange& r) const {
+  return has(key) ? (*this)[key].asDoubleIn(r) : fallback;
+}
+
+Eigen::Vector3d YamlNode::getVector3In(const std::string& key, const Eigen::Vector3d& fallback,
+                                       const NumberRange& r) const {
+  return has(key) ? (*this)[key].asVector3In(r) : fallback;
 }
 
 double YamlNode::getDouble(const std::string& key, double fallback) const {

@@ -261,16 +261,28 @@ bool parseNumber(std::string_view token, double& v) {
   return r.ec == std::errc();
 }
 
+// "must be within +-LIMIT (UNIT; docs/limits.md)" when |v| > limit, else "".
+std::string magnitudeError(double v, double limit, const char* unit) {
+  if (std::abs(v) <= limit) return "";
+  std::ostringstream msg;
+  msg << "must be within +-" << limit << " (" << unit << "; docs/limits.md)";
+  return msg.str();
+}
+
 // What one numeric attribute value must satisfy besides being finite ("" when it does).
 std::string rangeError(const std::string& tag, const std::string& attr, double v) {
-  if ((tag == "box" || tag == "cylinder" || tag == "sphere") && !(v > 0.0)) return "must be > 0";
+  if (tag == "box" || tag == "cylinder" || tag == "sphere") {
+    if (!(v > 0.0)) return "must be > 0";
+    return magnitudeError(v, limits::kMaxLength, "m");
+  }
   if (tag == "mesh" && v == 0.0) return "must not be 0";
+  if (tag == "mesh") return magnitudeError(v, limits::kMaxMeshScale, "a factor");
   if (tag == "mass" && v < 0.0) return "must be >= 0";
-  if (tag == "limit" && (attr == "lower" || attr == "upper") &&
-      std::abs(v) > limits::kMaxJointLimit) {
-    std::ostringstream msg;
-    msg << "must be within +-" << limits::kMaxJointLimit << " (rad or m; docs/limits.md)";
-    return msg.str();
+  if (tag == "mass") return magnitudeError(v, limits::kMaxMass, "kg");
+  if (tag == "origin" && attr == "xyz") return magnitudeError(v, limits::kMaxCoordinate, "m");
+  if (tag == "origin" && attr == "rpy") return magnitudeError(v, limits::kMaxAngle, "rad");
+  if ((tag == "limit" && (attr == "lower" || attr == "upper")) || tag == "mimic") {
+    return magnitudeError(v, limits::kMaxJointLimit, "rad or m");
   }
   return "";
 }
@@ -356,6 +368,8 @@ void checkJointTree(const TiXmlElement& robot, const std::string& source) {
 
 RobotDescription parseUrdf(const std::string& xml, const std::string& source,
                            const std::filesystem::path& base_dir, const UrdfOptions& options) {
+  // Names from the file end up in UTF-8 output (solution.json, messages).
+  limits::checkUtf8(xml, source);
   std::vector<std::string> degree_origins;
   {
     tinyxml2::XMLDocument doc;
@@ -511,6 +525,7 @@ std::vector<std::pair<std::string, std::string>> loadSrdfDisabledCollisions(
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw ParseError(path.string(), "SRDF file not found");
   const std::string xml = limits::readInputFile(path, limits::kMaxTextFileBytes, "SRDF file");
+  limits::checkUtf8(xml, path.string());
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
     throw ParseError(path.string(), xmlError(doc));

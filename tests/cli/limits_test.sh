@@ -147,8 +147,8 @@ expect 2 "/dev/zero: not a regular file (a character device)" -- \
   "$plan" "$(scenario zeromesh.yaml "environment: [{mesh: /dev/zero}]")"
 expect 2 "key 'placements.grid[0]': 8e+18 poses" -- \
   "$plan" "$(scenario fine.yaml "placements: {grid: [{min: [0, 0], max: [1, 1], spacing: 1.0e-9}]}")"
-expect 2 "key 'placements.grid[0]': 3.2e+19 poses" -- \
-  "$plan" "$(scenario wide.yaml "placements: {grid: [{min: [-1.0e9, -1.0e9], max: [1.0e9, 1.0e9]}]}")"
+expect 2 "key 'placements.grid[0]': 3.2e+09 poses" -- \
+  "$plan" "$(scenario wide.yaml "placements: {grid: [{min: [-1.0e4, -1.0e4], max: [1.0e4, 1.0e4]}]}")"
 expect 2 "key 'placements.grid[0]': 2147483647 poses" -- \
   "$plan" "$(scenario yaw.yaml "placements: {grid: [{min: [0, 0], max: [0, 0], yaw_count: 2147483647}]}")"
 expect 2 "key 'reachability.samples': must be in [1, 1000000000]" -- \
@@ -211,6 +211,76 @@ if [ -e "$tmp/wrap.pcrm" ] || [ -e "$tmp/empty.pcrm" ]; then
 else
   pass
 fi
+
+# ---- Fuzz findings of issue 22 (docs/limits.md, "Geometry and robot numbers", "Text encoding").
+# A 1e300 environment box aborted in FCL's GJK (SIGABRT) in mode best's clearance query; a box or
+# rectangle 1e30 m long was planned.
+expect 2 "key 'environment[0].box.size[0]': must be in (0, 10000] (m; docs/limits.md), got 1e+300" -- \
+  "$plan" "$(scenario box300.yaml "environment: [{box: {size: [1.0e300, 1.0e300, 1.0e300]}, xyz: [0, 3, 0]}]")"
+expect 2 "key 'targets[0].rectangle.size[1]': must be in (0, 10000] (m; docs/limits.md), got 1e+30" -- \
+  "$plan" "$(printf 'robot: %s\ntargets: [{rectangle: {size: [1, 1.0e30]}}]\nplacements: {poses: [[0, -0.75, 0]]}\n' "$humanoid" >"$tmp/rect30.yaml"; echo "$tmp/rect30.yaml")"
+expect 2 "key 'environment[0].xyz[2]': must be in [-10000, 10000] (m; docs/limits.md), got -1e+300" -- \
+  "$plan" "$(scenario xyz300.yaml "environment: [{box: {size: [1, 1, 1]}, xyz: [0, 0, -1.0e300]}]")"
+expect 2 "key 'placements.poses[0][1]': must be in [-10000, 10000] (m; docs/limits.md), got 1e+30" -- \
+  "$plan" "$(scenario pose30.yaml "placements: {poses: [[0, 1.0e30, 0]]}")"
+# The extremes inside the ranges: a 10 km box 1 m from the robot, with the largest clearances, in
+# mode best (distance queries of the clearance) and mode paper, plans without an abort.
+# plans NAME CODES EXTRA: the scenario plans with an exit code in CODES ("0" or "0|2": a clean
+# refusal, no abort) and, on 0, writes solution.json.
+plans() {
+  timeout "${LIMITS_TEST_TIMEOUT:-60}" "$bin" plan "$(scenario "$1.yaml" "$3")" --out "$tmp/$1" \
+    >/dev/null 2>"$tmp/err" </dev/null
+  local rc=$?
+  if [[ "$rc" =~ ^($2)$ ]] && { [ "$rc" -ne 0 ] || [ -s "$tmp/$1/solution.json" ]; } &&
+    ! grep -q "internal error" "$tmp/err"; then
+    pass
+  else
+    fail "$1 -> rc $rc (want $2), stderr: $(tail -c 400 "$tmp/err")"
+  fi
+}
+big="{box: {size: [10000, 10000, 10000]}"
+for mode in best paper; do
+  plans "near_$mode" 0 "environment: [$big, xyz: [0, 5001, 0], clearance: 0.01}]
+task: {clearance: 0.05}
+algorithm: {mode: $mode, target_points: 50}"
+  plans "far_$mode" 0 "environment: [$big, xyz: [-10000, 10000, 10000]}]
+task: {clearance: 0.05}
+algorithm: {mode: $mode, target_points: 50}"
+  plans "wide_$mode" "0|2" "environment: [$big, xyz: [0, 5001, 0], clearance: 10}]
+task: {clearance: 10}
+algorithm: {mode: $mode, target_points: 50}"
+done
+# A UTF-16 scenario planned, then failed writing solution.json (exit 3).
+python3 -c 'import sys; open(sys.argv[2], "wb").write(open(sys.argv[1]).read().encode("utf-16"))' \
+  "$good" "$tmp/u16.yaml"
+rm -rf "$tmp/plan_out"
+expect 2 "$tmp/u16.yaml: not UTF-8 text: a UTF-16 byte order mark (save it as UTF-8; docs/limits.md)" -- \
+  "$plan" "$tmp/u16.yaml"
+if [ -e "$tmp/plan_out/solution.json" ]; then fail "a refused UTF-16 scenario wrote solution.json"; else pass; fi
+robot u16robot >/dev/null
+python3 -c 'import sys; p = sys.argv[1]; open(p, "wb").write(open(p).read().encode("utf-16"))' \
+  "$tmp/u16robot.yaml"
+expect 2 "$tmp/u16robot.yaml: not UTF-8 text: a UTF-16 byte order mark" -- \
+  "$bin" robot check "$tmp/u16robot.yaml"
+python3 -c 'import sys; open(sys.argv[1], "wb").write("{\"a\": 1}".encode("utf-16"))' "$tmp/u16.json"
+expect 2 "$tmp/u16.json: malformed JSON: " -- "$bin" report "$tmp/u16.json" --out "$tmp/u16.html"
+expect 2 "<box size=\"1e30 1 1\">: must be within +-10000 (m; docs/limits.md)" -- \
+  "$bin" robot check "$(robot b30 -e 's/BOX/1e30 1 1/')"
+expect 2 "<mass value=\"1e30\">: must be within +-1e+06 (kg; docs/limits.md)" -- \
+  "$bin" robot check "$(robot m30 -e 's/MASS/1e30/')"
+robot pay >/dev/null
+echo "payload: {mass: 1.0e30}" >>"$tmp/pay.yaml"
+expect 2 "$tmp/pay.yaml: key 'payload.mass': must be in [0, 1e+06] (kg; docs/limits.md), got 1e+30" -- \
+  "$bin" robot check "$tmp/pay.yaml"
+# CLI numbers: --runs 2147483647 ran until stopped; --coverage nan and --time-limit 1e300 passed.
+expect 2 "--runs: expected a run count in 1..100000 (docs/limits.md), got '2147483647'" -- \
+  "$bin" evaluate "$good" --runs 2147483647 --out "$tmp/eval_runs"
+expect 2 "--coverage: expected a fraction in (0, 1] (docs/limits.md), got 'nan'" -- \
+  "$bin" evaluate "$good" --runs 1 --coverage nan --out "$tmp/eval_nan"
+expect 2 "--time-limit: expected a time limit in (0, 1e+06] (s; docs/limits.md), got '1e300'" -- \
+  "$bin" bound "$good" --time-limit 1e300
+expect 2 "--at: expected a coordinate in [-10000, 10000] (m; docs/limits.md), got '1e300'" -- \
+  "$bin" reachmap slice "$tmp/h.pcrm" --at 1e300 --out "$tmp/slice.svg"
 
 # ---- Messages that named no file or key, or misnamed the problem.
 expect 2 "key 'reachability.samples': must be in [1, 1000000000] (docs/limits.md), got 0" -- \

@@ -271,8 +271,10 @@ TEST(ScenarioLimits, HugeGridsAreRefused) {
       scenarioError(dir, scenario("grid: [{min: [0, 0], max: [1, 1], spacing: 1.0e-9}]")),
       HasSubstr("key 'placements.grid[0]': 8e+18 poses (positions x yaw_count): 8e+18 candidate "
                 "poses in all are above the limit of 200000 (docs/limits.md)"));
-  EXPECT_THAT(scenarioError(dir, scenario("grid: [{min: [-1.0e9, -1.0e9], max: [1.0e9, 1.0e9]}]")),
-              HasSubstr("key 'placements.grid[0]': 3.2e+19 poses"));
+  // Extents of +-1e9 (3.2e+19 poses) are now outside the world range (tests/io/ranges_test.cpp);
+  // the widest world grid at the default spacing is 4e+08 positions x 8 yaws.
+  EXPECT_THAT(scenarioError(dir, scenario("grid: [{min: [-1.0e4, -1.0e4], max: [1.0e4, 1.0e4]}]")),
+              HasSubstr("key 'placements.grid[0]': 3.2e+09 poses"));
   EXPECT_THAT(
       scenarioError(dir, scenario("grid: [{min: [0, 0], max: [0, 0], yaw_count: 2147483647}]")),
       HasSubstr("key 'placements.grid[0]': 2147483647 poses"));

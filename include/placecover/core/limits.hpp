@@ -46,6 +46,22 @@ inline constexpr double kMaxJointLimit = 1e4;
 inline constexpr double kMaxClearance = 10.0;
 /// The thread cap is the larger of this and 4 x the hardware threads.
 inline constexpr int kMinThreadCap = 256;
+/// Largest magnitude of a coordinate (m): positions (`xyz`) of environment items and targets,
+/// placement poses, grid extents, and the offsets of robot.yaml and URDF origins.
+inline constexpr double kMaxCoordinate = 1e4;
+/// Largest length (m): box and rectangle edges, radii, cylinder lengths, grid spacings, the
+/// reach of a scaled scenario mesh from its frame, the stability margin.
+inline constexpr double kMaxLength = 1e4;
+/// Largest magnitude of an angle (rad): `rpy`, placement yaws, `yaw_offset`, URDF `rpy`.
+inline constexpr double kMaxAngle = 1e4;
+/// Largest magnitude of a mesh scale factor (scenario `scale`, URDF `<mesh scale>`).
+inline constexpr double kMaxMeshScale = 1e4;
+/// Largest mass (kg): URDF link masses and the robot.yaml payload.
+inline constexpr double kMaxMass = 1e6;
+/// Largest `evaluate --runs`: every run's metrics and partial-solution curve are kept.
+inline constexpr std::uint64_t kMaxRuns = 100'000;
+/// Largest CBC time limit of `bound --time-limit` (s; 11.6 days).
+inline constexpr double kMaxTimeLimit = 1e6;
 
 /// Largest --threads value: max(kMinThreadCap, 4 x std::thread::hardware_concurrency()).
 int maxThreads();
@@ -60,6 +76,14 @@ void checkMemory(double estimate_bytes, const std::string& file, const std::stri
 
 /// "12.3 MiB" style size.
 std::string formatBytes(double bytes);
+
+/// The byte offset of the first byte of @p text that is not part of valid UTF-8 (overlong
+/// forms, surrogates and code points above U+10FFFF are invalid), or npos when it is all valid.
+std::size_t firstInvalidUtf8(std::string_view text);
+
+/// @throws ParseError(@p file, "not UTF-8 text: ...") when @p text is not valid UTF-8, naming the
+/// byte and its offset, and the encoding when a byte order mark says it (UTF-16, UTF-32).
+void checkUtf8(std::string_view text, const std::string& file);
 
 /// @p text with every byte that is not printable ASCII or part of valid UTF-8 (and every
 /// control character) written as \xNN, so an error line never carries raw binary.
