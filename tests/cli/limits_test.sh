@@ -147,7 +147,7 @@ expect 2 "/dev/zero: not a regular file (a character device)" -- \
   "$plan" "$(scenario zeromesh.yaml "environment: [{mesh: /dev/zero}]")"
 expect 2 "key 'placements.grid[0]': 8e+18 poses" -- \
   "$plan" "$(scenario fine.yaml "placements: {grid: [{min: [0, 0], max: [1, 1], spacing: 1.0e-9}]}")"
-expect 2 "key 'placements.grid[0]': 3.2e+09 poses" -- \
+expect 2 "key 'placements.grid[0]': 3200320008 poses" -- \
   "$plan" "$(scenario wide.yaml "placements: {grid: [{min: [-1.0e4, -1.0e4], max: [1.0e4, 1.0e4]}]}")"
 expect 2 "key 'placements.grid[0]': 2147483647 poses" -- \
   "$plan" "$(scenario yaw.yaml "placements: {grid: [{min: [0, 0], max: [0, 0], yaw_count: 2147483647}]}")"
@@ -292,7 +292,10 @@ expect 2 "huge.urdf: joint 'j1' <limit lower=\"-1e300\">: must be within +-10000
   --out "$tmp/huge.pcrm"
 mkdir "$tmp/dir.yaml"
 expect 2 "$tmp/dir.yaml: not a regular file (a directory)" -- "$bin" robot check "$tmp/dir.yaml"
-printf 'robot: x\n\001\002\377: 3\n' >"$tmp/binary.yaml"
-expect 2 "$tmp/binary.yaml: unknown key '\\x01\\x02\\xFF'" -- "$plan" "$tmp/binary.yaml"
+printf 'robot: x\n\001\002\177: 3\n' >"$tmp/binary.yaml"
+expect 2 "$tmp/binary.yaml: unknown key '\\x01\\x02\\x7F'" -- "$plan" "$tmp/binary.yaml"
+printf 'robot: x\n\001\002\377: 3\n' >"$tmp/binary8.yaml"
+expect 2 "$tmp/binary8.yaml: not UTF-8 text: byte 0xFF at offset 11 is not valid UTF-8" -- \
+  "$plan" "$tmp/binary8.yaml"
 
 finish

@@ -157,8 +157,12 @@ TEST(YamlLimits, BinaryBytesAreEscapedInMessages) {
   const std::string msg = errorOf([] { YamlNode::loadText("x: 1\n", "f.yaml").allowOnly({"y"}); });
   EXPECT_EQ(msg, "f.yaml: unknown key 'x'");
   const std::string bin =
-      errorOf([] { YamlNode::loadText("\x01\x02\xff\xc3\xa9: 1\n", "f.yaml").allowOnly({"y"}); });
-  EXPECT_EQ(bin, "f.yaml: unknown key '\\x01\\x02\\xFF\xc3\xa9'");  // valid UTF-8 is kept
+      errorOf([] { YamlNode::loadText("\x01\x02\x7f\xc3\xa9: 1\n", "f.yaml").allowOnly({"y"}); });
+  EXPECT_EQ(bin, "f.yaml: unknown key '\\x01\\x02\\x7F\xc3\xa9'");  // valid UTF-8 is kept
+  // A byte that is not UTF-8 is refused before the parser (docs/limits.md, "Text encoding").
+  EXPECT_EQ(errorOf([] { YamlNode::loadText("\x01\x02\xff: 1\n", "f.yaml"); }),
+            "f.yaml: not UTF-8 text: byte 0xFF at offset 2 is not valid UTF-8 (save it as UTF-8; "
+            "docs/limits.md)");
   EXPECT_EQ(limits::printable("a\tb\nc\x7f"), "a\\x09b\\x0Ac\\x7F");
 }
 
@@ -274,7 +278,7 @@ TEST(ScenarioLimits, HugeGridsAreRefused) {
   // Extents of +-1e9 (3.2e+19 poses) are now outside the world range (tests/io/ranges_test.cpp);
   // the widest world grid at the default spacing is 4e+08 positions x 8 yaws.
   EXPECT_THAT(scenarioError(dir, scenario("grid: [{min: [-1.0e4, -1.0e4], max: [1.0e4, 1.0e4]}]")),
-              HasSubstr("key 'placements.grid[0]': 3.2e+09 poses"));
+              HasSubstr("key 'placements.grid[0]': 3200320008 poses"));
   EXPECT_THAT(
       scenarioError(dir, scenario("grid: [{min: [0, 0], max: [0, 0], yaw_count: 2147483647}]")),
       HasSubstr("key 'placements.grid[0]': 2147483647 poses"));

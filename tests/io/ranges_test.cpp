@@ -43,7 +43,7 @@ std::string scenario(const std::string& environment,
          "\nplacements: " + placements + "\n";
 }
 
-// The error of loading @p text as DIR/s.yaml ("" when it loads), without the file name.
+// The error of loading @p text as DIR/s.yaml ("(no error)" when it loads), without the file name.
 std::string scenarioError(const TempDir& dir, const std::string& text) {
   const auto p = dir.write("s.yaml", text);
   const std::string e = errorOf([&] { loadScenario(p); });
@@ -130,7 +130,7 @@ TEST(GeometryRanges, MeshScaleAndReachAreRanged) {
   EXPECT_EQ(scenarioError(dir, scenario("[{mesh: tri.stl, scale: [10000, 1, 1]}]")),
             "key 'environment[0].mesh': the scaled mesh reaches 20000 m from its frame, above the "
             "limit of 10000 m (docs/limits.md)");
-  EXPECT_EQ(scenarioError(dir, scenario("[{mesh: tri.stl, scale: [-5000, 1, 1]}]")), "");
+  EXPECT_EQ(scenarioError(dir, scenario("[{mesh: tri.stl, scale: [-5000, 1, 1]}]")), "(no error)");
 }
 
 TEST(GeometryRanges, TheExtremesInsideTheRangesAreAccepted) {
@@ -142,7 +142,7 @@ TEST(GeometryRanges, TheExtremesInsideTheRangesAreAccepted) {
                                         "{poses: [[-10000, 10000, -10000]], grid: [{min: [-10000, "
                                         "-10000], max: [-10000, -10000], spacing: 10000, "
                                         "yaw_offset: 10000}]}")),
-            "");
+            "(no error)");
 }
 
 // ---- text encoding

@@ -362,11 +362,13 @@ TEST(RobotConfigErrors, BadToolGeometry) {
     return errorOf(c).substr(c.string().size());
   };
   EXPECT_EQ(err("{box: {size: [0.1, -0.1, 0.1]}}"),
-            ": key 'tool.geometry.box.size': every extent must be > 0");
+            ": key 'tool.geometry.box.size[1]': must be in (0, 10000] (m; docs/limits.md), got "
+            "-0.1");
   EXPECT_EQ(err("{cylinder: {radius: 0.1}}"),
             ": missing required key 'tool.geometry.cylinder.length'");
   EXPECT_EQ(err("{sphere: {radius: 0}}"),
-            ": key 'tool.geometry.sphere.radius': must be > 0, got 0.000000");
+            ": key 'tool.geometry.sphere.radius': must be in (0, 10000] (m; docs/limits.md), got "
+            "0");
   EXPECT_EQ(err("{cone: {radius: 1}}"), ": unknown key 'tool.geometry.cone'");
   EXPECT_EQ(err("{xyz: [0, 0, 0]}"),
             ": key 'tool.geometry': needs exactly one of 'box', 'cylinder' or 'sphere'");
