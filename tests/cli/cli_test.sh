@@ -72,9 +72,9 @@ expect 2 "$tmp/badsel.yaml: key 'algorithm.selector': unknown name 'fastest'" --
   "$bin" plan "$tmp/badsel.yaml" --out "$tmp/o5"
 expect 2 "run with --help" -- "$bin" plan "$src/scenarios/small_humanoid/scenario.yaml" \
   --mode fast --out "$tmp/o6"
-expect 2 "coverage: expected a fraction in (0, 1], got 1.5" -- \
+expect 2 "coverage: expected a fraction in (0, 1] (docs/limits.md), got '1.5'" -- \
   "$bin" bound "$src/scenarios/small_humanoid/scenario.yaml" --coverage 1.5 --out "$tmp/o7"
-expect 2 "time-limit: expected > 0 s" -- \
+expect 2 "time-limit: expected a time limit in (0, 1e+06] (s; docs/limits.md), got '0'" -- \
   "$bin" bound "$src/scenarios/small_humanoid/scenario.yaml" --time-limit 0 --out "$tmp/o8"
 no_output_left o5 o6 o7 o8
 "$bin" bound "$src/scenarios/small_humanoid/scenario.yaml" --coverage 0.5 --out "$tmp/b" \

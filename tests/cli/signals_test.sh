@@ -226,8 +226,8 @@ run_failing 2 -- "$bin" reachmap frobnicate
 last_line_is "placecover: error: unknown subcommand 'frobnicate' (expected build, info, slice; \
 run with --help for usage)"
 run_failing 2 -- "$bin" evaluate "$small" --runs 0
-last_line_is "placecover: error: --runs: expected a whole number >= 1, got '0' (run with --help \
-for usage)"
+last_line_is "placecover: error: --runs: expected a run count in 1..100000 (docs/limits.md), got \
+'0' (run with --help for usage)"
 bad=$(printf '%s/bad\001\377name.yaml' "$tmp")
 run_failing 2 -- "$bin" plan "$bad"
 check "raw bytes of a path are escaped in the error line ($(tail -n 1 "$tmp/err"))" -- \

@@ -241,21 +241,24 @@ TEST(UrdfLimits, ChecksReadTheTreeUrdfdomReads) {
       "<parent link=\"b\"/></joint>"
       "<joint name=\"k\" type=\"fixed\"><parent link=\"b\"/><child link=\"nowhere\"/></joint>"
       "</robot>";
-  EXPECT_THAT(errorOf(xml), HasSubstr("the joints form a cycle through link 'b'"));
+  // Since issue 22 a URDF must be UTF-8: such a byte is refused before either parser reads it
+  // (the tree checks stay for valid text, where both parsers agree on the characters).
+  EXPECT_THAT(errorOf(xml), HasSubstr("two.urdf: not UTF-8 text: byte 0xEE at offset 98"));
   // The same byte before a comment: tinyxml2 sees a comment, urdfdom a first <mass> of NaN.
   const auto withHiddenMass = [](const std::string& before) {
     std::string s = urdf({});
     s.insert(s.find("<mass value=\"2\"/>"), before + "<!-- <mass value=\"nan\"/> -->");
     return s;
   };
-  EXPECT_THAT(errorOf(withHiddenMass("\xEE")),
-              HasSubstr("link 'base' <inertial> <mass value=\"nan\">: expected a finite number"));
+  EXPECT_THAT(errorOf(withHiddenMass("\xEE")), HasSubstr("two.urdf: not UTF-8 text: byte 0xEE"));
+  // As a valid 3-byte character (U+E000), it swallows nothing.
+  EXPECT_EQ(errorOf(withHiddenMass("\xEE\x80\x80")), "(no error)");
   // Without that byte the comment is a comment for both.
   EXPECT_EQ(errorOf(withHiddenMass("")), "(no error)");
   // And where TinyXML 1 cannot read what tinyxml2 could, its reason is the error.
-  EXPECT_EQ(
+  EXPECT_THAT(
       errorOf("<?xml version=\"1.0\"?><robot name=\"r\"><link name=\"a\">\xEE</link></robot>"),
-      "two.urdf: malformed XML at line 1: Error reading end tag (TinyXML, which urdfdom uses)");
+      HasSubstr("two.urdf: not UTF-8 text: byte 0xEE"));
 }
 
 }  // namespace
