@@ -16,6 +16,9 @@ namespace placecover::placement {
 
 namespace {
 constexpr std::uint64_t kVerifyStream = 0x7e41f;
+constexpr std::uint64_t kLibraryStream = 0x5eedb;
+// rad beyond the normal tolerance: library seeds whose tool axis is that near the wanted one
+constexpr double kLibraryAngleMargin = 0.3;
 constexpr std::size_t kMaxSeeds = 2;
 constexpr std::size_t kNoCell =
     static_cast<std::size_t>(-1);  // witnesses an IK check starts from before its own attempts
@@ -179,6 +182,58 @@ struct VerifiedRelation::Pool {
       : scratch([&v, ik] { return Scratch(v, ik); }) {}
 };
 
+// Random configurations with their tool origin and axis in the base frame: they do not depend on
+// the pose, so one library serves every pose as IK seeds (the nearest tool origins with an axis
+// near the wanted one). Hashed into cubic cells of the search radius.
+struct VerifiedRelation::Library {
+  struct Entry {
+    Eigen::VectorXd q;
+    Eigen::Vector3d p_B;
+    Eigen::Vector3d axis_B;
+  };
+  std::vector<Entry> entries;
+  const Eigen::VectorXd& q(int i) const { return entries[static_cast<std::size_t>(i)].q; }
+  double cell = 0.1;
+  std::vector<std::pair<std::int64_t, int>> index;  // (cell key, entry), sorted
+  static std::int64_t key(const Eigen::Vector3i& c) {
+    return ((static_cast<std::int64_t>(c.x()) + (1 << 20)) << 42) |
+           ((static_cast<std::int64_t>(c.y()) + (1 << 20)) << 21) |
+           (static_cast<std::int64_t>(c.z()) + (1 << 20));
+  }
+  Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const {
+    return (p / cell).array().floor().cast<int>();
+  }
+  // Up to @p k entries with tool origin within cell of @p p_B and axis within @p max_angle of
+  // @p d_B, best first by distance + angle * cell (ties: lower entry).
+  std::vector<int> nearest(const Eigen::Vector3d& p_B, const Eigen::Vector3d& d_B, double max_angle,
+                           std::size_t k) const {
+    std::vector<std::pair<double, int>> best;
+    const double cos_max = std::cos(max_angle);
+    const Eigen::Vector3i c0 = cellOf(p_B);
+    for (int dz = -1; dz <= 1; ++dz) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const std::int64_t kk = key(c0 + Eigen::Vector3i(dx, dy, dz));
+          auto it = std::lower_bound(index.begin(), index.end(), std::make_pair(kk, -1));
+          for (; it != index.end() && it->first == kk; ++it) {
+            const Entry& e = entries[static_cast<std::size_t>(it->second)];
+            const double d = (e.p_B - p_B).norm();
+            if (d >= cell) continue;
+            const double c = e.axis_B.dot(d_B);
+            if (c < cos_max) continue;
+            best.emplace_back(d + cell * std::acos(std::clamp(c, -1.0, 1.0)), it->second);
+          }
+        }
+      }
+    }
+    const std::size_t m = std::min(k, best.size());
+    std::partial_sort(best.begin(), best.begin() + static_cast<std::ptrdiff_t>(m), best.end());
+    std::vector<int> out;
+    for (std::size_t i = 0; i < m; ++i) out.push_back(best[i].second);
+    return out;
+  }
+};
+
 // A valid configuration found for some point of a pose, with its tool focus (world frame).
 struct VerifiedRelation::Witness {
   Eigen::VectorXd q;
@@ -189,6 +244,7 @@ struct VerifiedRelation::Witness {
 struct VerifiedRelation::Check {
   int t = -1;                  // the point
   std::vector<int> seeds;      // indices of earlier witnesses to start IK from, nearest first
+  std::vector<int> library;    // then library entries to start IK from, best first
   int attempts = 0;            // then: the transport attempt and random restarts
   bool covers = false;         // the last found configuration covers the point itself
   std::vector<Witness> found;  // every valid configuration, in the order found
@@ -200,6 +256,7 @@ VerifySettings effective(VerifySettings s) {
     s.ik.max_attempts = std::max(s.ik.max_attempts, kExhaustiveIkAttempts);
     s.ik.stall_window = 0;
     s.oriented_bound = false;  // the reference checks every pair the position bound allows
+    s.library_size = 0;        // random restarts, as before the library
   }
   return s;
 }
@@ -239,6 +296,30 @@ VerifiedRelation::VerifiedRelation(std::shared_ptr<const constraints::StateValid
     }
   });
   for (const auto& b : bound_) stats_.bound_pairs += b.count();
+  if (settings_.library_size > 0) {
+    library_ = std::make_unique<Library>();
+    const auto& model = validator_->robot();
+    library_->cell = std::max(1e-3, settings_.library_radius);
+    library_->entries.resize(settings_.library_size);
+    const std::size_t n_lib = settings_.library_size;
+    tbb::enumerable_thread_specific<robot::RobotData> lib_data(
+        [&model] { return robot::RobotData(model); });
+    tbb::parallel_for(std::size_t{0}, n_lib, [&](std::size_t i) {
+      Rng rng(deriveSeed(seed_, {kLibraryStream, static_cast<std::uint64_t>(i)}));
+      auto& e = library_->entries[i];
+      robot::randomConfiguration(model, rng, e.q);
+      auto& d = lib_data.local();
+      robot::toolForwardKinematics(model, d, e.q);
+      e.p_B = d.X_BT.translation();
+      e.axis_B = d.X_BT.linear() * model.tool().axis_T;
+    });
+    library_->index.reserve(n_lib);
+    for (std::size_t i = 0; i < n_lib; ++i) {
+      library_->index.emplace_back(Library::key(library_->cellOf(library_->entries[i].p_B)),
+                                   static_cast<int>(i));
+    }
+    std::sort(library_->index.begin(), library_->index.end());
+  }
   stats_.bound_seconds = sw.seconds();
 }
 
@@ -268,14 +349,24 @@ void VerifiedRelation::runCheck(std::size_t g, int t, const std::vector<Witness>
   };
   // One attempt from each seed draws nothing from rng, so the attempts after them are those of
   // an unseeded check.
+  const auto from = [&](const Eigen::VectorXd& q0) {
+    return s.single.solve(s.robot_data, target, q0, rng, accept).ok();
+  };
   for (int w : check.seeds) {
-    const auto& q0 = witnesses[static_cast<std::size_t>(w)].q;
-    if (s.single.solve(s.robot_data, target, q0, rng, accept).ok()) {
+    if (from(witnesses[static_cast<std::size_t>(w)].q)) {
       check.covers = true;
       return;
     }
   }
   if (check.attempts <= 0) return;
+  if (library_) {
+    // The transport attempt, then the library configurations nearest the target.
+    check.covers = from(model.transport());
+    for (std::size_t k = 0; !check.covers && k < check.library.size(); ++k) {
+      check.covers = from(library_->q(check.library[k]));
+    }
+    return;
+  }
   robot::IkSolver& solver = check.attempts == 1 ? s.single : s.solver;
   check.covers = solver.solve(s.robot_data, target, model.transport(), rng, accept).ok();
 }
@@ -332,6 +423,7 @@ void VerifiedRelation::checkPoints(std::size_t g, const std::vector<int>& todo) 
   // Batches of points delta, then delta/2 apart, then the rest. Only witnesses of earlier
   // batches seed IK, so the result does not depend on the thread count.
   const double spacings[] = {delta, 0.5 * delta, 0.0};
+  const Eigen::Isometry3d X_BW = G_[g].inverse();
   std::vector<Witness> witnesses;
   std::vector<std::pair<int, Eigen::VectorXd>> found;
   std::vector<int> rest = todo;
@@ -360,6 +452,16 @@ void VerifiedRelation::checkPoints(std::size_t g, const std::vector<int>& todo) 
       // Failed-neighbour shortcut: after the first batch every point lies within delta of a
       // checked one; with no witness within 2 delta those all failed, so one attempt will do.
       if (!exhaustive && !covered && c.seeds.empty() && spacing < delta) c.attempts = 1;
+      // With the library: the transport attempt, then up to max_attempts - 1 library seeds.
+      if (library_ && c.attempts > 0) {
+        const auto tu = static_cast<std::size_t>(t);
+        const Eigen::Vector3d p_B = X_BW * (T_.p_W[tu] + task_.standoff * T_.n_W[tu]);
+        const Eigen::Vector3d d_B = X_BW.linear() * -T_.n_W[tu];
+        c.library = library_->nearest(
+            p_B, d_B, task_.normal_tolerance + kLibraryAngleMargin,
+            std::min(settings_.library_seeds,
+                     static_cast<std::size_t>(std::max(0, settings_.ik.max_attempts - 1))));
+      }
       if (!c.seeds.empty() || c.attempts > 0) checks.push_back(std::move(c));
     }
     tbb::parallel_for(std::size_t{0}, checks.size(),

@@ -72,6 +72,16 @@ struct VerifySettings {
   robot::IkSettings ik{.max_iterations = 40, .max_attempts = 4, .stall_window = 8};
   int reach_dilation = 1;      ///< voxels of ReachBound's dilation
   bool oriented_bound = true;  ///< the reach bound also checks the tool-axis direction bins
+  /// Seed library: random configurations drawn once (from the seed) with their tool origin and
+  /// axis in the base frame, which do not depend on the pose. A pair no witness covers is tried
+  /// from the transport configuration, then from the library configurations whose tool origin
+  /// lies within library_radius of the target and whose axis is within the normal tolerance
+  /// + 0.3 rad of the wanted one (nearest first, at most min(library_seeds, ik.max_attempts - 1)),
+  /// instead of random restarts. 0: no library (the transport attempt and random restarts; the
+  /// exhaustive effort always).
+  std::size_t library_size = 50000;
+  double library_radius = 0.1;    ///< m
+  std::size_t library_seeds = 2;  ///< library seeds per pair (at most)
   VerifyEffort effort = VerifyEffort::kDefault;
   /// Polled before each pose's checks (thread-safe; may be empty): once it returns true, verify()
   /// checks nothing more (unchecked poses stay unchecked and report no coverable point).
@@ -131,6 +141,7 @@ class VerifiedRelation {
 
  private:
   struct Pool;
+  struct Library;
   struct Witness;
   struct Check;
   void checkPoints(std::size_t g, const std::vector<int>& todo);
@@ -150,6 +161,7 @@ class VerifiedRelation {
   std::vector<std::vector<std::pair<int, Eigen::VectorXd>>> solutions_;  // sorted by point id
   VerifyStats stats_;
   std::unique_ptr<Pool> pool_;
+  std::unique_ptr<Library> library_;
   std::vector<int> hits_;
 };
 
