@@ -85,17 +85,19 @@ py::array_t<double> fromPlanarPoses(const std::vector<Eigen::Isometry3d>& poses)
 py::object toPython(const nlohmann::json& value);
 
 /// The settings of @p config as {"seed": ..., "task": {...}, "algorithm": {...},
-/// "reachability": {...}} (every setting of pipeline/settings.hpp).
+/// "reachability": {...}} (every row of pipeline/settings.hpp).
 py::dict configToDict(pipeline::PlannerConfig config);
-/// The same tree as JSON.
-nlohmann::json configToJson(const pipeline::PlannerConfig& config);
-/// @p base with the settings of @p dict applied (nested by section or flat dotted keys; an
-/// algorithm.mode first resets that mode's defaults, as the CLI's --mode) and validated.
-/// @param keep_clearance the mode keeps task.clearance (it was given explicitly)
-/// @param given filled with the dotted keys @p dict set (optional)
-/// @throws InvalidArgument for an unknown key, a value of the wrong type or a broken rule
+/// @p base with the settings of @p dict applied (nested by section or flat dotted keys) by
+/// pipeline::applySettings: an algorithm.mode first resets that mode's defaults, as the CLI's
+/// --mode; ranges, names and rules are checked.
+/// @param given the keys given before (a scenario's: they count for a mode change); gains the
+///        keys of @p dict (optional)
+/// @throws InvalidArgument for an unknown key, a value of the wrong type or range, or a broken
+///         rule
 pipeline::PlannerConfig configFromDict(pipeline::PlannerConfig base, const py::handle& dict,
-                                       bool keep_clearance, std::set<std::string>* given = nullptr);
+                                       pipeline::GivenKeys* given = nullptr);
+/// pc.settings(): every row (path, section, key, type, unit, doc, default, min, max, choices).
+py::list settingsTable();
 
 /// Binds Robot, Map, Scenario, the error types and the settings functions.
 void bindModels(py::module_& m);

@@ -471,9 +471,9 @@ void bindScenario(py::module_& m) {
       .def_property_readonly("robot_file",
                              [](const Scenario& s) { return s.scenario.robot_file.string(); })
       .def_property_readonly("robot", [](const Scenario& s) { return s.robot; })
-      .def_property_readonly("seed", [](const Scenario& s) { return s.scenario.seed; })
+      .def_property_readonly("seed", [](const Scenario& s) { return s.scenario.config.seed; })
       .def_property_readonly(
-          "config", [](const Scenario& s) { return configToDict(io::plannerConfig(s.scenario)); },
+          "config", [](const Scenario& s) { return configToDict(s.scenario.config); },
           "every resolved setting as a nested dict")
       .def_property_readonly("target_names",
                              [](const Scenario& s) {
@@ -502,27 +502,6 @@ void bindScenario(py::module_& m) {
 }
 
 // ---------------------------------------------------------------- settings
-
-py::list settingsTable() {
-  pipeline::PlannerConfig defaults;
-  py::list out;
-  const char* types[] = {"int", "int", "float", "bool", "str", "list[str] | None"};
-  for (const pipeline::Setting& s : pipeline::settingsOf(defaults)) {
-    py::dict row;
-    row["path"] = s.path();
-    row["section"] = std::string(s.info->section);
-    row["key"] = std::string(s.info->key);
-    row["type"] = types[s.ref.index()];
-    row["unit"] = std::string(s.info->unit);
-    row["doc"] = std::string(s.info->doc);
-    std::visit([&](auto* p) { row["default"] = *p; }, s.ref);
-    row["min"] = s.info->min;
-    row["max"] = s.info->max;
-    row["choices"] = pipeline::allowedNames(*s.info);
-    out.append(row);
-  }
-  return out;
-}
 
 py::list strategyTable() {
   py::list out;
@@ -561,7 +540,7 @@ void bindSettings(py::module_& m) {
   m.def(
       "validate_config",
       [](const py::dict& config) {
-        return configToDict(configFromDict(pipeline::PlannerConfig{}, config, false));
+        return configToDict(configFromDict(pipeline::PlannerConfig{}, config));
       },
       "config"_a,
       "The defaults with config applied (nested or dotted keys), checked; ValueError naming the "

@@ -1,11 +1,10 @@
-// The Python module `placecover`: settings dicts, Problem, Solution, PartialSolution and plan()
-// (module.cpp: errors, Robot, Map, Scenario). Reference: docs/python.md.
+// The Python module `placecover`: Problem, Solution, PartialSolution and plan() (module.cpp:
+// errors, Robot, Map, Scenario; config.cpp: settings dicts). Reference: docs/python.md.
 
 #include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
 #include <atomic>
-#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -17,7 +16,6 @@
 #include "placecover/core/version.hpp"
 #include "placecover/io/config_json.hpp"
 #include "placecover/io/solution_json.hpp"
-#include "placecover/pipeline/settings.hpp"
 #include "placecover/placement/candidates.hpp"
 #include "placecover/reachability/map_cache.hpp"
 #include "thread_limit.hpp"
@@ -25,159 +23,6 @@
 namespace placecover::python {
 
 using namespace pybind11::literals;
-
-// ---------------------------------------------------------------- config <-> dict
-
-namespace {
-
-std::string typeName(const py::handle& v) {
-  return py::str(py::type::handle_of(v).attr("__name__")).cast<std::string>();
-}
-
-bool isBool(const py::handle& v) {
-  return PyBool_Check(v.ptr()) || typeName(v) == "bool_";  // numpy.bool_ too
-}
-
-// The (dotted key, value) pairs of a nested or flat dict.
-void flatten(const py::handle& obj, const std::string& prefix,
-             std::vector<std::pair<std::string, py::handle>>& out) {
-  if (!py::isinstance<py::dict>(obj)) {
-    throw InvalidArgument("config: expected a dict" +
-                          (prefix.empty() ? std::string() : " at '" + prefix + "'") + ", got " +
-                          typeName(obj));
-  }
-  for (const auto& [k, v] : py::reinterpret_borrow<py::dict>(obj)) {
-    if (!py::isinstance<py::str>(k)) {
-      throw InvalidArgument("config: keys must be strings, got " + typeName(k));
-    }
-    const std::string key = prefix + k.cast<std::string>();
-    if (py::isinstance<py::dict>(v)) {
-      flatten(v, key + ".", out);
-    } else {
-      out.emplace_back(key, v);
-    }
-  }
-}
-
-long long toInteger(const pipeline::Setting& s, const py::handle& v) {
-  if (isBool(v) || !PyIndex_Check(v.ptr())) {
-    throw InvalidArgument("config: " + s.path() + ": expected an integer, got " + typeName(v));
-  }
-  const py::int_ i(py::reinterpret_borrow<py::object>(v));
-  int overflow = 0;
-  const long long n = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
-  if (overflow != 0) throw InvalidArgument("config: " + s.path() + ": integer out of range");
-  return n;
-}
-
-void assign(const pipeline::Setting& s, const py::handle& v) {
-  const std::string path = s.path();
-  const auto fail = [&](const char* expected) {
-    throw InvalidArgument("config: " + path + ": expected " + expected + ", got " + typeName(v));
-  };
-  if (auto* const* i = std::get_if<int*>(&s.ref)) {
-    const long long n = toInteger(s, v);
-    if (n < INT_MIN || n > INT_MAX) throw InvalidArgument("config: " + path + ": out of range");
-    **i = static_cast<int>(n);
-  } else if (auto* const* u = std::get_if<std::uint64_t*>(&s.ref)) {
-    if (isBool(v) || !PyIndex_Check(v.ptr())) fail("a non-negative integer");
-    const py::int_ number(py::reinterpret_borrow<py::object>(v));
-    const unsigned long long n = PyLong_AsUnsignedLongLong(number.ptr());
-    if (PyErr_Occurred() != nullptr) {
-      PyErr_Clear();
-      throw InvalidArgument("config: " + path + ": expected a non-negative integer, got " +
-                            py::repr(v).cast<std::string>());
-    }
-    **u = n;
-  } else if (auto* const* d = std::get_if<double*>(&s.ref)) {
-    if (isBool(v) || py::isinstance<py::str>(v) ||
-        !(PyFloat_Check(v.ptr()) || PyIndex_Check(v.ptr()) || py::hasattr(v, "__float__"))) {
-      fail("a number");
-    }
-    **d = py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>();
-  } else if (auto* const* b = std::get_if<bool*>(&s.ref)) {
-    if (!isBool(v)) fail("True or False");
-    **b = PyObject_IsTrue(v.ptr()) == 1;
-  } else if (auto* const* str = std::get_if<std::string*>(&s.ref)) {
-    if (!py::isinstance<py::str>(v)) fail("a string");
-    **str = v.cast<std::string>();
-  } else if (auto* const* list = std::get_if<pipeline::NameList*>(&s.ref)) {
-    if (v.is_none()) {
-      (*list)->reset();
-      return;
-    }
-    if (py::isinstance<py::str>(v) || !py::isinstance<py::sequence>(v)) {
-      fail("a list of strings or None");
-    }
-    std::vector<std::string> names;
-    for (const py::handle e : py::reinterpret_borrow<py::sequence>(v)) {
-      if (!py::isinstance<py::str>(e)) fail("a list of strings or None");
-      names.push_back(e.cast<std::string>());
-    }
-    **list = std::move(names);
-  }
-}
-
-std::string unknownKey(const std::string& path, std::vector<pipeline::Setting>& settings) {
-  std::string msg = "config: unknown setting '" + path + "'";
-  const std::string last = path.substr(path.rfind('.') + 1);
-  for (const auto& s : settings) {
-    if (s.info->key == last) return msg + " (did you mean '" + s.path() + "'?)";
-  }
-  return msg + " (pc.settings() lists every setting)";
-}
-
-}  // namespace
-
-py::dict configToDict(pipeline::PlannerConfig config) {
-  py::dict out;
-  for (const pipeline::Setting& s : pipeline::settingsOf(config)) {
-    py::object value;
-    std::visit([&](auto* p) { value = py::cast(*p); }, s.ref);
-    if (s.info->section.empty()) {
-      out[py::str(std::string(s.info->key))] = value;
-      continue;
-    }
-    const py::str section(std::string(s.info->section));
-    if (!out.contains(section)) out[section] = py::dict();
-    out[section][py::str(std::string(s.info->key))] = value;
-  }
-  return out;
-}
-
-nlohmann::json configToJson(const pipeline::PlannerConfig& config) {
-  return io::plannerConfigToJson(config);
-}
-
-pipeline::PlannerConfig configFromDict(pipeline::PlannerConfig c, const py::handle& dict,
-                                       bool keep_clearance, std::set<std::string>* given) {
-  if (!dict.is_none()) {
-    std::vector<std::pair<std::string, py::handle>> pairs;
-    flatten(dict, "", pairs);
-    std::vector<pipeline::Setting> settings = pipeline::settingsOf(c);
-    std::vector<std::pair<const pipeline::Setting*, py::handle>> resolved;
-    bool mode_given = false;
-    bool clearance_given = false;
-    for (const auto& [path, value] : pairs) {
-      const std::string& key = path;
-      const auto it = std::find_if(settings.begin(), settings.end(),
-                                   [&](const pipeline::Setting& s) { return s.path() == key; });
-      if (it == settings.end()) throw InvalidArgument(unknownKey(path, settings));
-      resolved.emplace_back(&*it, value);
-      mode_given = mode_given || path == "algorithm.mode";
-      clearance_given = clearance_given || path == "task.clearance";
-      if (given) given->insert(path);
-    }
-    for (const auto& [s, value] : resolved) assign(*s, value);
-    if (mode_given) {
-      // As --mode: the mode's strategy defaults first, then the keys given (again).
-      pipeline::applyMode(c, c.algorithm.mode, keep_clearance || clearance_given);
-      for (const auto& [s, value] : resolved) assign(*s, value);
-    }
-  }
-  pipeline::validateConfig(c);
-  return c;
-}
 
 // ---------------------------------------------------------------- Problem, Solution
 
@@ -369,7 +214,7 @@ nlohmann::json problemJson(const SolutionData& d) {
                     {"robot_file", model.source()},
                     {"seed", d.config.seed},
                     {"environment_meshes", p.collision ? p.collision->numEnvironmentMeshes() : 0}};
-  doc["config"] = configToJson(d.config);
+  doc["config"] = io::plannerConfigToJson(d.config);
   return doc;
 }
 
@@ -422,34 +267,16 @@ class PlanCallback {
 };
 
 bool sameWorld(const io::Scenario& a, const io::Scenario& b) {
-  const auto& r = a.reachability;
-  const auto& s = b.reachability;
-  return pipeline::sameWorldTask(a.task, b.task) && r.path == s.path &&
-         r.resolution == s.resolution && r.samples == s.samples && r.directions == s.directions &&
-         r.seed == s.seed;
-}
-
-void applyToScenario(io::Scenario& s, const pipeline::PlannerConfig& c) {
-  s.seed = c.seed;
-  s.task = c.task;
-  s.algorithm = c.algorithm;
-  s.reachability.resolution = c.map.resolution;
-  s.reachability.samples = c.map.samples;
-  s.reachability.directions = c.map.directions;
-  s.reachability.seed = c.map.seed;
+  return pipeline::sameWorldTask(a.config.task, b.config.task) && a.map_path == b.map_path &&
+         sameMap(a.config.map, b.config.map);
 }
 
 std::shared_ptr<SolutionData> planScenario(Scenario& scen, std::optional<std::uint64_t> seed,
                                            int threads, const py::object& progress,
                                            const py::object& config) {
   io::Scenario s = scen.scenario;
-  if (!config.is_none()) {
-    std::set<std::string> given;
-    const auto c = configFromDict(io::plannerConfig(s), config, s.clearance_given, &given);
-    applyToScenario(s, c);
-    s.clearance_given = s.clearance_given || given.count("task.clearance") > 0;
-  }
-  const std::uint64_t run_seed = seed.value_or(s.seed);
+  if (!config.is_none()) s.config = configFromDict(s.config, config, &s.given);
+  const std::uint64_t run_seed = seed.value_or(s.config.seed);
   std::shared_ptr<const io::PreparedScenario> cached;
   {
     const std::lock_guard lock(scen.mutex);
@@ -474,7 +301,7 @@ std::shared_ptr<SolutionData> planScenario(Scenario& scen, std::optional<std::ui
           std::make_shared<const io::PreparedScenario>(io::prepareScenario(std::move(s), run_seed));
     }
     data->scenario = prepared;
-    data->config = io::plannerConfig(prepared->scenario);
+    data->config = prepared->scenario.config;
     data->config.seed = run_seed;
     data->map_seconds = prepared->map_seconds;
     data->setup_seconds = prepared->prepare_seconds;
@@ -492,7 +319,7 @@ std::shared_ptr<SolutionData> planScenario(Scenario& scen, std::optional<std::ui
 std::shared_ptr<SolutionData> planProblem(Problem& pr, const py::object& config,
                                           std::optional<std::uint64_t> seed, int threads,
                                           const py::object& progress) {
-  pipeline::PlannerConfig c = configFromDict(pipeline::PlannerConfig{}, config, false);
+  pipeline::PlannerConfig c = configFromDict(pipeline::PlannerConfig{}, config);
   if (seed) c.seed = *seed;
   auto data = std::make_shared<SolutionData>();
   data->config = c;
@@ -516,7 +343,7 @@ std::shared_ptr<Problem> problemFromScenario(const Scenario& scen,
   {
     py::gil_scoped_release release;
     const io::PreparedScenario p =
-        io::prepareScenario(scen.scenario, seed.value_or(scen.scenario.seed));
+        io::prepareScenario(scen.scenario, seed.value_or(scen.scenario.config.seed));
     pr->environment = p.scenario.environment;
     pr->targets = p.targets;
     pr->poses = p.scenario.explicit_poses;

@@ -74,7 +74,7 @@ void addBoundCommand(CLI::App& app, int& exit_code) {
     io::Scenario scenario = io::loadScenario(opts->scenario);
     const auto file = std::filesystem::path(opts->out) / "bound.json";
     if (!opts->out.empty()) checkReplaceable(file);  // before the work, not after it
-    const std::uint64_t seed = opts->seed.value_or(scenario.seed);
+    const std::uint64_t seed = opts->seed.value_or(scenario.config.seed);
     const io::PreparedScenario prepared =
         io::prepareScenario(std::move(scenario), seed, statusLine);
     const io::BoundResult r = io::computeBound(prepared, bs, statusLine);

@@ -101,14 +101,14 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
   cmd->callback([opts, &exit_code] {
     const auto limit = limitThreads(opts->threads);
     io::Scenario scenario = io::loadScenario(opts->scenario);
-    if (!opts->mode.empty()) io::applyMode(scenario, opts->mode);
+    if (!opts->mode.empty()) pipeline::applyMode(scenario.config, opts->mode, scenario.given);
     const std::filesystem::path out =
         opts->out.empty() ? "out/" + safeFolderName(scenario.name) + "-eval" : opts->out;
     for (const char* name : {"summary.json", "runs.csv", "fig7.csv", "fig8.csv"}) {
       checkReplaceable(out / name);  // before the work, not after it
     }
     checkReplaceable(out / "run_000" / "solution.json");
-    const std::uint64_t first = opts->seed.value_or(scenario.seed);
+    const std::uint64_t first = opts->seed.value_or(scenario.config.seed);
     const auto planners = io::paperPlanners(scenario);
     const io::PreparedScenario base = io::prepareScenario(scenario, first);
     // From here on a signal keeps the runs done (before, there are none: the default action).

@@ -101,11 +101,11 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
     if (opts->scenario.empty()) throw CLI::RequiredError("SCENARIO");
     const auto limit = limitThreads(opts->threads);
     io::Scenario scenario = io::loadScenario(opts->scenario);
-    if (!opts->mode.empty()) io::applyMode(scenario, opts->mode);
+    if (!opts->mode.empty()) pipeline::applyMode(scenario.config, opts->mode, scenario.given);
     const std::string out = opts->out.empty() ? "out/" + safeFolderName(scenario.name) : opts->out;
     const auto file = std::filesystem::path(out) / "solution.json";
     checkReplaceable(file);  // before the work, not after it
-    const std::uint64_t seed = opts->seed.value_or(scenario.seed);
+    const std::uint64_t seed = opts->seed.value_or(scenario.config.seed);
     const io::PreparedScenario prepared =
         io::prepareScenario(std::move(scenario), seed, statusLine);
     // From here on a signal keeps the work done (before, there is none: the default action).

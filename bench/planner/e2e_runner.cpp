@@ -12,6 +12,7 @@
 
 int main(int argc, char** argv) {
   namespace io = placecover::io;
+  namespace pipeline = placecover::pipeline;
   const int runs = argc > 1 ? std::atoi(argv[1]) : 3;
   std::vector<std::string> files;
   for (int i = 2; i < argc; ++i) files.emplace_back(argv[i]);
@@ -22,14 +23,15 @@ int main(int argc, char** argv) {
   try {
     for (const auto& file : files) {
       io::Scenario scenario = io::loadScenario(file);
-      if (const char* mode = std::getenv("PLACECOVER_MODE")) io::applyMode(scenario, mode);
+      if (const char* mode = std::getenv("PLACECOVER_MODE"))
+        pipeline::applyMode(scenario.config, mode, scenario.given);
       const auto planners = io::paperPlanners(scenario);
       std::vector<io::RunMetrics> metrics;
-      const auto base = io::prepareScenario(scenario, scenario.seed);
+      const auto base = io::prepareScenario(scenario, scenario.config.seed);
       std::printf("%s: setup %.2f s, map %s in %.2f s\n", scenario.name.c_str(),
                   base.prepare_seconds, base.map_from_cache ? "loaded" : "built", base.map_seconds);
       for (int r = 0; r < runs; ++r) {
-        const std::uint64_t seed = scenario.seed + static_cast<std::uint64_t>(r);
+        const std::uint64_t seed = scenario.config.seed + static_cast<std::uint64_t>(r);
         const auto prepared = io::reseedScenario(base, seed);
         metrics.push_back(io::runMetrics(io::runPlanner(prepared, planners), seed));
       }

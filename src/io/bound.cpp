@@ -41,7 +41,7 @@ std::uint64_t relationKey(const PreparedScenario& p, const placement::VerifySett
   for (const auto& X : p.G) {
     for (int i = 0; i < 16; ++i) h.value(X.matrix().data()[i]);
   }
-  const auto& task = p.scenario.task;
+  const auto& task = p.scenario.config.task;
   h.value(task.coverage_radius);
   h.value(task.normal_tolerance);
   h.value(task.standoff);
@@ -224,8 +224,8 @@ BoundResult computeBound(const PreparedScenario& p, const BoundSettings& setting
              " points (IK + validity" +
              (settings.effort == placement::VerifyEffort::kExhaustive ? ", exhaustive" : "") + ")");
     }
-    placement::VerifiedRelation rel(p.validator, *p.targets, p.G, *p.map, p.scenario.task, vs,
-                                    p.seed);
+    placement::VerifiedRelation rel(p.validator, *p.targets, p.G, *p.map, p.scenario.config.task,
+                                    vs, p.seed);
     rel.verifyEverything();
     cached.emplace();
     for (std::size_t g = 0; g < rel.size(); ++g) cached->sets.push_back(rel.coverable(g));

@@ -156,7 +156,7 @@ std::vector<std::string> inputWarnings(const JsonReader& doc, const ReportScenar
 
 // The task settings the plan used: its `config`, else the scenario's.
 coverage::TaskSettings planTask(const JsonReader& doc, const Scenario& sc) {
-  coverage::TaskSettings task = sc.task;
+  coverage::TaskSettings task = sc.config.task;
   if (!doc.has("config") || !doc["config"].has("task")) return task;
   const JsonReader t = doc["config"]["task"];
   if (t.has("coverage_radius")) task.coverage_radius = t["coverage_radius"].number();

@@ -2,17 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 
 #include "placecover/core/error.hpp"
 #include "placecover/core/limits.hpp"
 #include "placecover/geometry/se3.hpp"
 #include "placecover/io/robot_config.hpp"
-#include "placecover/io/scenario_run.hpp"
 #include "placecover/io/yaml_util.hpp"
 #include "placecover/pipeline/settings.hpp"
-#include "placecover/reachability/direction_set.hpp"
 
 namespace placecover::io {
 
@@ -67,7 +64,7 @@ std::string poseLimit(double n) {
 // pair, a working copy) take: refused when above what the machine has.
 void checkJobSize(const YamlNode& root, const Scenario& s) {
   const double poses = candidatePoseCount(s);
-  const double points = s.algorithm.target_points;
+  const double points = s.config.algorithm.target_points;
   const double words = std::ceil(points / 64.0);
   const double bytes = poses * 256.0 + points * 112.0 + 2.0 * poses * words * 8.0;
   limits::checkMemory(bytes, root.file(),
@@ -220,128 +217,93 @@ void readPlacements(const YamlNode& root, Scenario& s) {
   }
 }
 
-// One setting from its YAML key, checked against its row of the settings table.
-void readSetting(const YamlNode& section, const pipeline::Setting& s) {
-  const YamlNode v = section[std::string(s.info->key)];
-  const auto range = [&](double x, const std::string& shown) {
-    const std::string what = pipeline::checkRange(*s.info, x);
-    if (!what.empty()) v.fail(what + ", got " + shown);
-  };
-  std::visit(
-      [&](auto* p) {
-        using T = std::remove_pointer_t<decltype(p)>;
-        if constexpr (std::is_same_v<T, std::string>) {
-          *p = v.asString();
-          const auto names = pipeline::allowedNames(*s.info);
-          if (!names.empty() && std::find(names.begin(), names.end(), *p) == names.end()) {
-            std::string list;
-            for (const auto& name : names) list += (list.empty() ? "" : " | ") + name;
-            v.fail("unknown name '" + *p + "' (expected " + list + ")");
+// The settings of a scenario file for pipeline::applySettings: `seed` and the sections task,
+// algorithm and reachability.
+class YamlSettings final : public pipeline::SettingReader {
+ public:
+  explicit YamlSettings(const YamlNode& root) : root_(root) {}
+
+  bool has(const pipeline::SettingRow& row) const override {
+    const std::string section(row.section());
+    const std::string key(row.key());
+    if (section.empty()) return root_.has(key);
+    return root_.has(section) && root_[section].has(key);
+  }
+
+  void read(const pipeline::SettingRow& row, const pipeline::SettingRef& ref) override {
+    const YamlNode v = node(row);
+    std::visit(
+        [&](auto* p) {
+          using T = std::remove_pointer_t<decltype(p)>;
+          if constexpr (std::is_same_v<T, std::string>) {
+            *p = v.asString();
+          } else if constexpr (std::is_same_v<T, bool>) {
+            *p = v.asBool();
+          } else if constexpr (std::is_same_v<T, double>) {
+            *p = v.asDouble();
+          } else if constexpr (std::is_same_v<T, int>) {
+            *p = v.asInt();
+          } else if constexpr (std::is_same_v<T, pipeline::NameList>) {
+            *p = v.asStringList();
+          } else {
+            *p = v.asUint64();
           }
-        } else if constexpr (std::is_same_v<T, bool>) {
-          *p = v.asBool();
-        } else if constexpr (std::is_same_v<T, double>) {
-          *p = v.asDouble();
-          range(*p, gotText(*p));
-        } else if constexpr (std::is_same_v<T, int>) {
-          *p = v.asInt();
-          range(*p, std::to_string(*p));
-        } else if constexpr (std::is_same_v<T, pipeline::NameList>) {
-          *p = v.asStringList();
-        } else {
-          *p = v.asUint64();
-          range(static_cast<double>(*p), std::to_string(*p));
-        }
-      },
-      s.ref);
-}
+        },
+        ref);
+  }
 
-// The keys of @p section in the settings table (plus io's own, e.g. reachability.path).
-std::vector<std::string> sectionKeys(std::vector<pipeline::Setting>& settings,
-                                     std::string_view section) {
-  std::vector<std::string> keys;
-  for (const auto& s : settings) {
-    if (s.info->section == section) keys.emplace_back(s.info->key);
+  [[noreturn]] void fail(std::string_view path, const std::string& what) const override {
+    const std::size_t dot = path.find('.');
+    const std::string section(path.substr(0, dot));
+    if (dot == std::string_view::npos) {
+      if (root_.has(section)) root_[section].fail(what);
+      root_.fail(std::string(path) + ": " + what);
+    }
+    if (!root_.has(section)) root_.fail(std::string(path) + ": " + what);
+    root_[section][std::string(path.substr(dot + 1))].fail(what);
   }
-  if (section == "reachability") keys.emplace_back("path");
-  return keys;
-}
 
-// seed, task, algorithm and reachability: every key of the settings table
-// (pipeline/settings.hpp); a given algorithm.mode first sets that mode's defaults.
-void readConfig(const YamlNode& root, pipeline::PlannerConfig& c) {
-  std::vector<pipeline::Setting> settings = pipeline::settingsOf(c);
-  for (const char* name : {"task", "algorithm", "reachability"}) {
-    if (root.has(name)) root[name].allowOnly(sectionKeys(settings, name));
+ private:
+  YamlNode node(const pipeline::SettingRow& row) const {
+    const std::string key(row.key());
+    return row.section().empty() ? root_[key] : root_[std::string(row.section())][key];
   }
-  if (root.has("algorithm")) {
-    const YamlNode a = root["algorithm"];
-    for (const auto& s : settings) {
-      if (s.info->section == "algorithm" &&
-          (s.info->key == "orientation_aware" || s.info->key == "mode") &&
-          a.has(std::string(s.info->key))) {
-        readSetting(a, s);
-      }
-    }
-    if (a.has("mode")) pipeline::applyMode(c, c.algorithm.mode, true);
-  }
-  for (const auto& s : settings) {
-    const std::string key(s.info->key);
-    if (s.info->section.empty()) {
-      if (root.has(key)) readSetting(root, s);
-    } else if (const std::string name(s.info->section); root.has(name) && root[name].has(key)) {
-      readSetting(root[name], s);
-    }
-  }
-  const pipeline::ConfigProblem p = pipeline::checkConfig(c);
-  if (!p.key.empty()) {
-    const std::size_t dot = p.key.find('.');
-    const std::string name = p.key.substr(0, dot);
-    if (dot == std::string::npos || !root.has(name)) root.fail(p.key + ": " + p.what);
-    root[name][p.key.substr(dot + 1)].fail(p.what);
-  }
-}
+
+  const YamlNode& root_;
+};
 
 void readSettings(const YamlNode& root, Scenario& s) {
-  pipeline::PlannerConfig c = plannerConfig(s);
-  readConfig(root, c);
-  s.seed = c.seed;
-  s.task = c.task;
-  s.algorithm = c.algorithm;
-  auto& rs = s.reachability;
-  rs.resolution = c.map.resolution;
-  rs.samples = c.map.samples;
-  rs.directions = c.map.directions;
-  rs.seed = c.map.seed;
-  s.clearance_given = root.has("task") && root["task"].has("clearance");
-  if (s.task.clearance_exempt_links) {
+  for (const char* name : {"task", "algorithm", "reachability"}) {
+    if (!root.has(name)) continue;
+    std::vector<std::string> keys = pipeline::sectionKeys(name);
+    if (std::string_view(name) == "reachability") keys.emplace_back("path");  // io's own key
+    root[name].allowOnly(keys);
+  }
+  YamlSettings reader(root);
+  pipeline::applySettings(s.config, reader, s.given);
+  const auto& exempt = s.config.task.clearance_exempt_links;
+  if (exempt) {
     const YamlNode list = root["task"]["clearance_exempt_links"];
-    for (std::size_t i = 0; i < s.task.clearance_exempt_links->size(); ++i) {
-      const std::string& link = (*s.task.clearance_exempt_links)[i];
+    for (std::size_t i = 0; i < exempt->size(); ++i) {
+      const std::string& link = (*exempt)[i];
       if (s.robot->linkIndex(link) < 0) {
         list.at(i).fail("robot '" + s.robot->name() + "' has no link '" + link + "'");
       }
     }
   }
-  if (root.has("reachability")) {
+  if (root.has("reachability") && root["reachability"].has("path")) {
     const YamlNode r = root["reachability"];
-    if (r.has("path")) {
-      rs.path = r.dir() / r["path"].asString();
-      std::error_code ec;
-      // A missing map is reported when it is loaded; anything else that is not a regular file
-      // of at most limits::kMaxMapFileBytes is refused now.
-      if (std::filesystem::exists(rs.path, ec)) {
-        try {
-          limits::checkInputFile(rs.path, limits::kMaxMapFileBytes, "the map file");
-        } catch (const ParseError& e) {
-          r["path"].fail(e.what());
-        }
+    s.map_path = r.dir() / r["path"].asString();
+    std::error_code ec;
+    // A missing map is reported when it is loaded; anything else that is not a regular file
+    // of at most limits::kMaxMapFileBytes is refused now.
+    if (std::filesystem::exists(s.map_path, ec)) {
+      try {
+        limits::checkInputFile(s.map_path, limits::kMaxMapFileBytes, "the map file");
+      } catch (const ParseError& e) {
+        r["path"].fail(e.what());
       }
     }
-    rs.resolution_given = r.has("resolution");
-    rs.samples_given = r.has("samples");
-    rs.directions_given = r.has("directions");
-    rs.seed_given = r.has("seed");
   }
   checkJobSize(root, s);
 }
@@ -370,7 +332,6 @@ Scenario loadScenarioText(const std::string& text, const std::filesystem::path& 
   readTargets(root, s);
   readPlacements(root, s);
   readSettings(root, s);
-  if (!s.clearance_given) s.task.clearance = s.algorithm.mode == "best" ? kBestModeClearance : 0.0;
   return s;
 }
 

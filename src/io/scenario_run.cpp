@@ -17,7 +17,7 @@ namespace {
 std::shared_ptr<const coverage::TargetPoints> sampleTargets(const Scenario& s, std::uint64_t seed) {
   geometry::TriangleMesh all;
   for (const auto& t : s.targets) all.append(t.mesh);
-  return pipeline::sampleTargets(all, s.algorithm.target_points, seed);
+  return pipeline::sampleTargets(all, s.config.algorithm.target_points, seed);
 }
 
 std::string fmtNum(double v) {
@@ -30,14 +30,14 @@ std::string fmtNum(double v) {
 // allowed-collision pairs, and with every reachability setting the scenario states explicitly.
 void checkGivenMap(const Scenario& s, const collision::CollisionModel& collision,
                    const reachability::ReachabilityMap& map) {
-  const std::string file = s.reachability.path.string();
+  const std::string file = s.map_path.string();
   const reachability::MapMetadata& meta = map.metadata();
   if (meta.robot_hash != s.robot->hash()) {
     throw ParseError(file, "reachability map was built for robot '" + meta.robot_name +
                                "' with other kinematics or geometry than '" + s.robot->name() +
                                "'");
   }
-  const ReachabilitySource& r = s.reachability;
+  const pipeline::MapConfig& r = s.config.map;
   const auto differs = [&](const std::string& key, const std::string& built,
                            const std::string& wanted) {
     throw ParseError(file, "reachability map was built with " + key + " " + built + ", but " +
@@ -45,16 +45,17 @@ void checkGivenMap(const Scenario& s, const collision::CollisionModel& collision
                                " (rebuild the map or drop the key)");
   };
   const double res = map.grid().resolution;
-  if (r.resolution_given && std::abs(res - r.resolution) > 1e-9 * std::max(1.0, r.resolution)) {
+  if (s.isGiven("reachability.resolution") &&
+      std::abs(res - r.resolution) > 1e-9 * std::max(1.0, r.resolution)) {
     differs("resolution", fmtNum(res), fmtNum(r.resolution));
   }
-  if (r.directions_given && map.directions().size() != r.directions) {
+  if (s.isGiven("reachability.directions") && map.directions().size() != r.directions) {
     differs("directions", std::to_string(map.directions().size()), std::to_string(r.directions));
   }
-  if (r.samples_given && meta.samples != r.samples) {
+  if (s.isGiven("reachability.samples") && meta.samples != r.samples) {
     differs("samples", std::to_string(meta.samples), std::to_string(r.samples));
   }
-  if (r.seed_given && meta.seed != r.seed) {
+  if (s.isGiven("reachability.seed") && meta.seed != r.seed) {
     differs("seed", std::to_string(meta.seed), std::to_string(r.seed));
   }
   reachability::BuildSettings bs;
@@ -81,7 +82,7 @@ PreparedScenario prepareScenario(Scenario scenario, std::uint64_t seed,
   const auto grid = placement::gridPoses(s.regions);
   poses.insert(poses.end(), grid.begin(), grid.end());
   static_cast<pipeline::PreparedProblem&>(p) =
-      pipeline::prepareWorld(s.robot, s.environment, poses, s.task);
+      pipeline::prepareWorld(s.robot, s.environment, poses, s.config.task);
   if (p.G.empty()) {
     throw ParseError(s.file.string(), "none of the " + std::to_string(poses.size()) +
                                           " placements is valid with the robot in its transport "
@@ -90,20 +91,20 @@ PreparedScenario prepareScenario(Scenario scenario, std::uint64_t seed,
   p.targets = sampleTargets(s, seed);
 
   Stopwatch map_time;
-  if (!s.reachability.path.empty()) {
-    if (status) status("loading reachability map " + s.reachability.path.string());
-    auto map = std::make_shared<const reachability::ReachabilityMap>(
-        reachability::loadMap(s.reachability.path));
+  if (!s.map_path.empty()) {
+    if (status) status("loading reachability map " + s.map_path.string());
+    auto map =
+        std::make_shared<const reachability::ReachabilityMap>(reachability::loadMap(s.map_path));
     checkGivenMap(s, *p.collision, *map);
     p.map = std::move(map);
-    p.map_file = s.reachability.path.string();
+    p.map_file = s.map_path.string();
     p.map_from_cache = true;
   } else {
     reachability::BuildSettings bs;
-    bs.resolution = s.reachability.resolution;
-    bs.samples = s.reachability.samples;
-    bs.num_directions = s.reachability.directions;
-    bs.seed = s.reachability.seed;
+    bs.resolution = s.config.map.resolution;
+    bs.samples = s.config.map.samples;
+    bs.num_directions = s.config.map.directions;
+    bs.seed = s.config.map.seed;
     const auto file = reachability::cacheFile(*p.collision, bs);
     if (status) status("reachability map: " + file.string());
     auto cached = reachability::loadOrBuildMap(*p.collision, bs);
@@ -123,22 +124,12 @@ PreparedScenario reseedScenario(const PreparedScenario& prepared, std::uint64_t 
   return p;
 }
 
-pipeline::PlannerConfig plannerConfig(const Scenario& s) {
-  pipeline::PlannerConfig c;
-  c.seed = s.seed;
-  c.task = s.task;
-  c.algorithm = s.algorithm;
-  c.map = {s.reachability.resolution, s.reachability.samples, s.reachability.directions,
-           s.reachability.seed};
-  return c;
-}
-
 coverage::CoveragePlanners paperPlanners(const Scenario& s) {
-  return pipeline::makePlanners(plannerConfig(s));
+  return pipeline::makePlanners(s.config);
 }
 
 placement::CombinedSettings combinedSettings(const Scenario& s, std::uint64_t seed) {
-  pipeline::PlannerConfig c = plannerConfig(s);
+  pipeline::PlannerConfig c = s.config;
   c.seed = seed;
   return pipeline::combinedSettings(c);
 }
@@ -146,13 +137,13 @@ placement::CombinedSettings combinedSettings(const Scenario& s, std::uint64_t se
 placement::Solution runPlanner(const PreparedScenario& p,
                                const coverage::CoveragePlanners& planners,
                                const placement::CombinedProgress& progress) {
-  pipeline::PlannerConfig c = plannerConfig(p.scenario);
+  pipeline::PlannerConfig c = p.scenario.config;
   c.seed = p.seed;
   return pipeline::plan(p, c, planners, progress);
 }
 
 placement::VerifiedPlanSettings verifiedSettings(const Scenario& s) {
-  return pipeline::verifiedSettings(s.algorithm);
+  return pipeline::verifiedSettings(s.config.algorithm);
 }
 
 namespace {
@@ -194,7 +185,7 @@ std::string noCoverageReason(const PreparedScenario& p, const placement::Solutio
   if (sol.poses_planned == 0) {
     return "phase 'reachability relation': no target point is reachable from any of the " + poses +
            " according to the map relation (" + sel.relation + ", algorithm.lambda " +
-           fmtNum(s.algorithm.lambda) + "); " + far + ", or lambda is too high";
+           fmtNum(s.config.algorithm.lambda) + "); " + far + ", or lambda is too high";
   }
   const std::string planned =
       std::to_string(sol.poses_planned) + " placement" + (sol.poses_planned == 1 ? "" : "s");
@@ -212,16 +203,6 @@ std::string noCoverageReason(const PreparedScenario& p, const placement::Solutio
          " edges solved in all); likely cause: the transport configuration is boxed in by "
          "obstacles or the edge budget is too small (algorithm.edge_time_limit, "
          "algorithm.edge_max_samples)";
-}
-
-void applyMode(Scenario& s, const std::string& mode) {
-  if (mode != "paper" && mode != "best") {
-    throw InvalidArgument("--mode: expected paper or best, got '" + mode + "'");
-  }
-  pipeline::PlannerConfig c = plannerConfig(s);
-  pipeline::applyMode(c, mode, s.clearance_given);
-  s.algorithm = c.algorithm;
-  s.task = c.task;
 }
 
 }  // namespace placecover::io

@@ -170,8 +170,8 @@ nlohmann::json inputsToJson(const Scenario& s, bool with_scenario_text) {
 }
 
 nlohmann::json configToJson(const Scenario& s) {
-  nlohmann::json doc = plannerConfigToJson(plannerConfig(s));
-  doc["reachability"]["path"] = s.reachability.path.string();
+  nlohmann::json doc = plannerConfigToJson(s.config);
+  doc["reachability"]["path"] = s.map_path.string();
   return doc;
 }
 

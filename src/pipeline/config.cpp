@@ -8,47 +8,14 @@
 
 namespace placecover::pipeline {
 
-void applyMode(PlannerConfig& c, const std::string& mode, bool keep_clearance) {
-  AlgorithmConfig& al = c.algorithm;
-  if (mode != "paper" && mode != "best") {
-    throw InvalidArgument("mode: expected paper or best, got '" + mode + "'");
-  }
-  al.mode = mode;
-  const bool paper = mode == "paper";
-  al.guards = "random";
-  al.selector = paper ? "greedy" : "lazy";
-  al.relation = paper ? (al.orientation_aware ? "map_oriented" : "map") : "verified";
-  al.prune_redundant = !paper;
-  al.improve = paper ? "none" : "ilp";
-  al.edges = paper ? "birrt_eager" : "birrt_lazy";
-  al.tour = paper ? "mst" : "exact_2opt";
-  al.shortcut_cost = paper ? "joint" : "tool";
-  al.prune_guards = !paper;
-  if (!keep_clearance) c.task.clearance = paper ? 0.0 : kBestModeClearance;
-}
+PlannerConfig::PlannerConfig() { setDefaults(*this, "best"); }
 
 namespace {
-std::string list(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : " | ") + n;
-  return out;
-}
-
-// The value of every setting is of its type and in its range or list.
+// The value of every setting is in its range or list.
 ConfigProblem checkValues(PlannerConfig& c) {
-  for (const Setting& s : settingsOf(c)) {
-    std::string what;
-    if (const auto* str = std::get_if<std::string*>(&s.ref)) {
-      const auto names = allowedNames(*s.info);
-      if (!names.empty() && std::find(names.begin(), names.end(), **str) == names.end()) {
-        what = "unknown name '" + **str + "' (expected " + list(names) + ")";
-      }
-    } else if (const auto* d = std::get_if<double*>(&s.ref)) {
-      what = checkRange(*s.info, **d);
-    } else if (const auto* i = std::get_if<int*>(&s.ref)) {
-      what = checkRange(*s.info, **i);
-    }
-    if (!what.empty()) return {s.path(), what};
+  for (const SettingRow* r : allSettings()) {
+    const std::string what = checkValue(*r, r->ref(c));
+    if (!what.empty()) return {std::string(r->path), what};
   }
   return {};
 }
@@ -85,7 +52,7 @@ ConfigProblem checkRules(const AlgorithmConfig& al) {
 }  // namespace
 
 ConfigProblem checkConfig(const PlannerConfig& config) {
-  PlannerConfig copy = config;  // settingsOf() binds mutable references
+  PlannerConfig copy = config;  // the rows bind mutable members
   ConfigProblem p = checkValues(copy);
   if (p.key.empty()) p = checkRules(config.algorithm);
   return p;

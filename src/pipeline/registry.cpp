@@ -19,6 +19,32 @@ namespace placecover::pipeline {
 #undef PLACECOVER_TOUR
 #undef PLACECOVER_CHOICE
 
+// The setting rows of src/pipeline/strategies/ (the PLACECOVER_SETTINGS lines only).
+#define PLACECOVER_GUARDS(name, factory, description)
+#define PLACECOVER_EDGES(name, factory, description)
+#define PLACECOVER_TOUR(name, factory, description)
+#define PLACECOVER_CHOICE(kind, name, description)
+#define PLACECOVER_SETTINGS(kind, name, rows) SettingRows rows();
+#include "strategies.def"
+#undef PLACECOVER_SETTINGS
+
+namespace {
+struct DeclaredRows {
+  std::string_view kind;
+  std::string_view name;
+  SettingRows (*rows)();
+};
+const DeclaredRows kDeclaredRows[] = {
+#define PLACECOVER_SETTINGS(kind, name, rows) {kind, name, &(rows)},
+#include "strategies.def"
+#undef PLACECOVER_SETTINGS
+};
+}  // namespace
+#undef PLACECOVER_GUARDS
+#undef PLACECOVER_EDGES
+#undef PLACECOVER_TOUR
+#undef PLACECOVER_CHOICE
+
 const std::vector<StrategyInfo>& strategies() {
   static const std::vector<StrategyInfo> kAll = [] {
     std::vector<StrategyInfo> all = {
@@ -40,6 +66,11 @@ const std::vector<StrategyInfo>& strategies() {
       return std::find(order.begin(), order.end(), a.kind) <
              std::find(order.begin(), order.end(), b.kind);
     });
+    for (StrategyInfo& s : all) {
+      for (const DeclaredRows& d : kDeclaredRows) {
+        if (d.kind == s.kind && d.name == s.name) s.settings = d.rows();
+      }
+    }
     return all;
   }();
   return kAll;

@@ -1,9 +1,11 @@
 #include "placecover/pipeline/settings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
+#include "placecover/core/error.hpp"
 #include "placecover/core/limits.hpp"
 #include "placecover/pipeline/registry.hpp"
 #include "placecover/reachability/direction_set.hpp"
@@ -11,149 +13,185 @@
 namespace placecover::pipeline {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kUint64Max = 18446744073709551615.0;
 
-// Rows in the order of settingsOf(); the members are bound there.
-constexpr SettingInfo num(std::string_view section, std::string_view key, std::string_view unit,
-                          std::string_view doc, double min, double max, bool min_open = false,
-                          bool max_open = false) {
-  return {section, key, unit, doc, min, max, min_open, max_open, "", false};
-}
-// A count or step whose range is an input limit (docs/limits.md).
-constexpr SettingInfo limited(std::string_view section, std::string_view key, std::string_view unit,
-                              std::string_view doc, double min, double max) {
-  return {section, key, unit, doc, min, max, false, false, "", true};
-}
-constexpr SettingInfo flag(std::string_view section, std::string_view key, std::string_view doc) {
-  return {section, key, "", doc, -kInf, kInf, false, false, "", false};
-}
-constexpr SettingInfo names(std::string_view section, std::string_view key, std::string_view doc) {
-  return {section, key, "", doc, -kInf, kInf, false, false, "", false};
-}
-constexpr SettingInfo name(std::string_view key, std::string_view doc, std::string_view choices) {
-  return {"algorithm", key, "", doc, -kInf, kInf, false, false, choices, false};
-}
-
-const SettingInfo kRows[] = {
-    num("", "seed", "", "run seed: target points and every random choice", 0, kInf),
-    num("task", "coverage_radius", "m", "delta: a point is covered when the tool focus is closer",
-        0, kInf, true),
-    num("task", "normal_tolerance", "rad", "tool axis vs. the inward surface normal", 0,
-        std::numbers::pi, true),
-    num("task", "standoff", "m", "tool focus = tool origin + standoff * tool axis", 0, kInf),
-    limited("task", "clearance", "m",
-            "distance the robot outside the end effector keeps from the environment (mode best "
-            "0.01, paper 0)",
-            0, limits::kMaxClearance),
-    limited("task", "tool_clearance", "m", "distance the end effector keeps from the environment",
-            0, limits::kMaxClearance),
-    names("task", "clearance_exempt_links",
+// The settings no single strategy owns (a strategy's own rows are in its file, strategies.def:
+// PLACECOVER_SETTINGS). Adding a setting: its member in config.hpp plus one row here.
+constexpr SettingRow kRows[] = {
+    number("seed", "", PLACECOVER_FIELD(seed), std::uint64_t{1}, closed(0, kUint64Max),
+           "run seed: target points and every random choice"),
+    number("task.coverage_radius", "m", PLACECOVER_FIELD(task.coverage_radius), 0.1,
+           aboveUpTo(0, limits::kMaxTaskLength, true),
+           "delta: a point is covered when the tool focus is closer"),
+    number("task.normal_tolerance", "rad", PLACECOVER_FIELD(task.normal_tolerance), 0.35,
+           aboveUpTo(0, std::numbers::pi), "tool axis vs. the inward surface normal"),
+    number("task.standoff", "m", PLACECOVER_FIELD(task.standoff), 0.0,
+           closed(0, limits::kMaxTaskLength, true),
+           "tool focus = tool origin + standoff * tool axis"),
+    number("task.clearance", "m", PLACECOVER_FIELD(task.clearance), kBestModeClearance,
+           closed(0, limits::kMaxClearance, true),
+           "distance the robot outside the end effector keeps from the environment")
+        .perMode(0.0, ModeRule::kSetsUnlessGiven),
+    number("task.tool_clearance", "m", PLACECOVER_FIELD(task.tool_clearance), 0.0,
+           closed(0, limits::kMaxClearance, true),
+           "distance the end effector keeps from the environment"),
+    names("task.clearance_exempt_links", PLACECOVER_FIELD(task.clearance_exempt_links),
           "the end effector: links exempt from clearance (unset: the tool link's rigid body)"),
-    name("mode", "paper (the published method bit for bit) | best", "paper|best"),
-    limited("algorithm", "target_points", "", "|T|: points sampled on the target surfaces", 1,
-            limits::kMaxTargetPoints),
-    num("algorithm", "lambda", "", "reachability-map quality threshold", 0, 1, false, true),
-    flag("algorithm", "orientation_aware",
+    choice("algorithm.mode", PLACECOVER_FIELD(algorithm.mode), "best", "paper|best",
+           "paper (the published method bit for bit) | best")
+        .perMode("paper"),
+    number("algorithm.target_points", "", PLACECOVER_FIELD(algorithm.target_points), 1200,
+           closed(1, limits::kMaxTargetPoints, true), "|T|: points sampled on the target surfaces"),
+    number("algorithm.lambda", "", PLACECOVER_FIELD(algorithm.lambda), 0.05, fromBelow(0, 1),
+           "reachability-map quality threshold"),
+    flag("algorithm.orientation_aware", PLACECOVER_FIELD(algorithm.orientation_aware), false,
          "the map relation queries with the tool facing the surface"),
-    name("guards", "guard sampler", "guards"),
-    limited("algorithm", "n_guards", "", "guard candidates per sampled point", 1,
-            limits::kMaxGuardsPerPoint),
-    limited("algorithm", "f_max", "", "consecutive guard failures before stopping", 1,
-            limits::kMaxGuardFailures),
-    name("relation", "reachability relation of the placement choice", "relation"),
-    name("selector", "placement selector", "selector"),
-    name("improve", "step after the selector", "improve"),
-    name("edges", "edge planning strategy", "edges"),
-    name("tour", "tour solver", "tour"),
-    name("shortcut_cost", "edge shortcuts shorten the joint or the tool path", "joint|tool"),
-    flag("algorithm", "prune_guards", "drop redundant guards before planning edges"),
-    num("algorithm", "edge_time_limit", "s", "BiRRT time per edge", 0, kInf, true),
-    num("algorithm", "simplification_steps", "", "OMPL shortcutting effort (0: OMPL's default)", 0,
-        kInf),
-    num("algorithm", "edge_max_samples", "", "BiRRT samples per edge (0: time only)", 0, kInf),
-    limited("algorithm", "edge_check_step", "rad|m", "dense re-validation step of edge paths",
-            limits::kMinCheckStep, kInf),
-    num("algorithm", "max_placements", "", "stop after this many placements (0: no limit)", 0,
-        kInf),
-    num("algorithm", "coverage_target", "", "stop at this fraction of the points", 0, 1, true),
-    num("algorithm", "reach_dilation", "", "voxels added to the map's reach bound (verified)", 0,
-        8),
-    num("algorithm", "verify_ik_attempts", "", "IK attempts per verified pose x point pair", 1,
-        1000),
-    flag("algorithm", "prune_redundant", "drop partial solutions the others make redundant"),
-    num("algorithm", "ilp_time_limit", "s", "CBC time limit of the set-cover step", 0, kInf, true),
-    limited("reachability", "resolution", "m", "voxel edge of a built map", limits::kMinResolution,
-            kInf),
-    limited("reachability", "samples", "", "joint-space samples of a built map", 1,
-            static_cast<double>(limits::kMaxSamples)),
-    limited("reachability", "directions", "", "tool directions per voxel of a built map",
-            reachability::kMinDirections, reachability::kMaxDirections),
-    num("reachability", "seed", "", "seed of a built map", 0, kInf),
+    choice("algorithm.guards", PLACECOVER_FIELD(algorithm.guards), "random", "guards",
+           "guard sampler")
+        .perMode("random"),
+    choice("algorithm.relation", PLACECOVER_FIELD(algorithm.relation), "verified", "relation",
+           "reachability relation of the placement choice (paper: map_oriented with "
+           "orientation_aware)")
+        .perMode("map"),
+    choice("algorithm.selector", PLACECOVER_FIELD(algorithm.selector), "lazy", "selector",
+           "placement selector")
+        .perMode("greedy"),
+    choice("algorithm.improve", PLACECOVER_FIELD(algorithm.improve), "ilp", "improve",
+           "step after the selector")
+        .perMode("none"),
+    choice("algorithm.edges", PLACECOVER_FIELD(algorithm.edges), "birrt_lazy", "edges",
+           "edge planning strategy")
+        .perMode("birrt_eager"),
+    choice("algorithm.tour", PLACECOVER_FIELD(algorithm.tour), "exact_2opt", "tour", "tour solver")
+        .perMode("mst"),
+    choice("algorithm.shortcut_cost", PLACECOVER_FIELD(algorithm.shortcut_cost), "tool",
+           "joint|tool", "edge shortcuts shorten the joint or the tool path")
+        .perMode("joint"),
+    flag("algorithm.prune_guards", PLACECOVER_FIELD(algorithm.prune_guards), true,
+         "drop redundant guards before planning edges")
+        .perMode(false),
+    number("algorithm.edge_check_step", "rad|m", PLACECOVER_FIELD(algorithm.edge_check_step), 0.01,
+           closed(limits::kMinCheckStep, limits::kMaxCheckStep, true),
+           "dense re-validation step of edge paths"),
+    number("algorithm.max_placements", "", PLACECOVER_FIELD(algorithm.max_placements), 0,
+           closed(0, static_cast<double>(limits::kMaxCandidatePoses), true),
+           "stop after this many placements (0: no limit)"),
+    number("algorithm.coverage_target", "", PLACECOVER_FIELD(algorithm.coverage_target), 1.0,
+           aboveUpTo(0, 1), "stop at this fraction of the points"),
+    flag("algorithm.prune_redundant", PLACECOVER_FIELD(algorithm.prune_redundant), true,
+         "drop partial solutions the others make redundant")
+        .perMode(false),
+    number("reachability.resolution", "m", PLACECOVER_FIELD(map.resolution), 0.05,
+           closed(limits::kMinResolution, limits::kMaxResolution, true),
+           "voxel edge of a built map"),
+    number("reachability.samples", "", PLACECOVER_FIELD(map.samples), std::uint64_t{1000000},
+           closed(1, static_cast<double>(limits::kMaxSamples), true),
+           "joint-space samples of a built map"),
+    number("reachability.directions", "", PLACECOVER_FIELD(map.directions), 48,
+           closed(reachability::kMinDirections, reachability::kMaxDirections, true),
+           "tool directions per voxel of a built map"),
+    number("reachability.seed", "", PLACECOVER_FIELD(map.seed), std::uint64_t{0},
+           closed(0, kUint64Max), "seed of a built map"),
 };
 
 std::string number(double v) {
+  if (v == kUint64Max) return "18446744073709551615";
   std::ostringstream out;
   out.precision(12);
   out << v;
   return out.str();
 }
-}  // namespace
 
-std::string Setting::path() const {
-  return info->section.empty() ? std::string(info->key)
-                               : std::string(info->section) + "." + std::string(info->key);
-}
-
-std::vector<Setting> settingsOf(PlannerConfig& c) {
-  auto& t = c.task;
-  auto& a = c.algorithm;
-  auto& m = c.map;
-  const SettingRef refs[] = {
-      &c.seed,
-      &t.coverage_radius,
-      &t.normal_tolerance,
-      &t.standoff,
-      &t.clearance,
-      &t.tool_clearance,
-      &t.clearance_exempt_links,
-      &a.mode,
-      &a.target_points,
-      &a.lambda,
-      &a.orientation_aware,
-      &a.guards,
-      &a.n_guards,
-      &a.f_max,
-      &a.relation,
-      &a.selector,
-      &a.improve,
-      &a.edges,
-      &a.tour,
-      &a.shortcut_cost,
-      &a.prune_guards,
-      &a.edge_time_limit,
-      &a.simplification_steps,
-      &a.edge_max_samples,
-      &a.edge_check_step,
-      &a.max_placements,
-      &a.coverage_target,
-      &a.reach_dilation,
-      &a.verify_ik_attempts,
-      &a.prune_redundant,
-      &a.ilp_time_limit,
-      &m.resolution,
-      &m.samples,
-      &m.directions,
-      &m.seed,
-  };
-  static_assert(std::size(kRows) == std::size(refs));
-  std::vector<Setting> out;
-  out.reserve(std::size(kRows));
-  for (std::size_t i = 0; i < std::size(kRows); ++i) out.push_back({&kRows[i], refs[i]});
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : " | ") + n;
   return out;
 }
 
-std::vector<std::string> allowedNames(const SettingInfo& info) {
-  const std::string_view c = info.choices;
+// Assigns the default @p v to the member @p ref (the same alternative index).
+void assign(const SettingRef& ref, const SettingValue& v) {
+  std::visit(
+      [&](auto* p) {
+        using T = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, std::string>) {
+          *p = std::string(std::get<std::string_view>(v));
+        } else if constexpr (std::is_same_v<T, NameList>) {
+          p->reset();
+        } else {
+          *p = std::get<T>(v);
+        }
+      },
+      ref);
+}
+
+// The value of a numeric member as a double.
+std::optional<double> numericValue(const SettingRef& ref) {
+  if (const auto* i = std::get_if<int*>(&ref)) return **i;
+  if (const auto* u = std::get_if<std::uint64_t*>(&ref)) return static_cast<double>(**u);
+  if (const auto* d = std::get_if<double*>(&ref)) return **d;
+  return std::nullopt;
+}
+}  // namespace
+
+std::string_view SettingRow::section() const {
+  const std::size_t dot = path.find('.');
+  return dot == std::string_view::npos ? std::string_view() : path.substr(0, dot);
+}
+
+std::string_view SettingRow::key() const {
+  const std::size_t dot = path.find('.');
+  return dot == std::string_view::npos ? path : path.substr(dot + 1);
+}
+
+SettingRef SettingRow::ref(PlannerConfig& config) const {
+  return std::visit([&](auto f) -> SettingRef { return f(config); }, field);
+}
+
+bool SettingRow::numeric() const { return field.index() <= 2; }
+
+SettingRows coreSettings() { return rowsOf(kRows); }
+
+const std::vector<const SettingRow*>& allSettings() {
+  static const std::vector<const SettingRow*> kAll = [] {
+    std::vector<const SettingRow*> all;
+    for (const SettingRow& r : coreSettings()) all.push_back(&r);
+    for (const StrategyInfo& s : strategies()) {
+      for (const SettingRow& r : s.settings) {
+        if (std::find(all.begin(), all.end(), &r) == all.end()) all.push_back(&r);
+      }
+    }
+    return all;
+  }();
+  return kAll;
+}
+
+const SettingRow* findSetting(std::string_view path) {
+  for (const SettingRow* r : allSettings()) {
+    if (r->path == path) return r;
+  }
+  return nullptr;
+}
+
+std::string unknownSetting(std::string_view path) {
+  std::string msg = "unknown setting '" + std::string(path) + "'";
+  const std::size_t dot = path.rfind('.');
+  const std::string_view last = dot == std::string_view::npos ? path : path.substr(dot + 1);
+  for (const SettingRow* r : allSettings()) {
+    if (r->key() == last) return msg + " (did you mean '" + std::string(r->path) + "'?)";
+  }
+  return msg;
+}
+
+std::vector<std::string> sectionKeys(std::string_view section) {
+  std::vector<std::string> keys;
+  for (const SettingRow* r : allSettings()) {
+    if (r->section() == section) keys.emplace_back(r->key());
+  }
+  return keys;
+}
+
+std::vector<std::string> allowedNames(const SettingRow& row) {
+  const std::string_view c = row.choices;
   if (c.empty()) return {};
   if (c.find('|') == std::string_view::npos) return strategyNames(c);
   std::vector<std::string> names;
@@ -166,22 +204,38 @@ std::vector<std::string> allowedNames(const SettingInfo& info) {
   return names;
 }
 
-std::string checkRange(const SettingInfo& info, double v) {
-  const bool low = info.min_open ? !(v > info.min) : !(v >= info.min);
-  const bool high = info.max_open ? !(v < info.max) : !(v <= info.max);
+std::string checkRange(const SettingRow& row, double v) {
+  const Range& r = row.range;
+  const bool low = r.min_open ? !(v > r.min) : !(v >= r.min);
+  const bool high = r.max_open ? !(v < r.max) : !(v <= r.max);
   if (!low && !high) return "";
-  const std::string source = info.limit ? " (docs/limits.md)" : "";
-  if (std::isinf(info.max)) {
-    return std::string("must be ") + (info.min_open ? "> " : ">= ") + number(info.min) + source;
-  }
-  if (std::isinf(info.min)) {
-    return std::string("must be ") + (info.max_open ? "< " : "<= ") + number(info.max) + source;
-  }
-  return std::string("must be in ") + (info.min_open ? "(" : "[") + number(info.min) + ", " +
-         number(info.max) + (info.max_open ? ")" : "]") + source;
+  const std::string source = r.limit ? " (docs/limits.md)" : "";
+  return "must be " + std::string(std::isinf(r.max) ? "" : "in ") + rangeText(row) + source;
 }
 
-std::string valueText(const Setting& s) {
+std::string checkValue(const SettingRow& row, const SettingRef& ref) {
+  if (const auto* str = std::get_if<std::string*>(&ref)) {
+    const auto names = allowedNames(row);
+    if (!names.empty() && std::find(names.begin(), names.end(), **str) == names.end()) {
+      return "unknown name '" + **str + "' (expected " + joined(names) + ")";
+    }
+  } else if (const auto v = numericValue(ref)) {
+    return checkRange(row, *v);
+  }
+  return "";
+}
+
+std::string rangeText(const SettingRow& row) {
+  const auto names = allowedNames(row);
+  if (!names.empty()) return joined(names);
+  if (!row.numeric()) return "";
+  const Range& r = row.range;
+  if (std::isinf(r.max)) return std::string(r.min_open ? "> " : ">= ") + number(r.min);
+  return std::string(r.min_open ? "(" : "[") + number(r.min) + ", " + number(r.max) +
+         (r.max_open ? ")" : "]");
+}
+
+std::string valueText(const SettingRef& ref) {
   return std::visit(
       [](auto* p) -> std::string {
         using T = std::remove_pointer_t<decltype(p)>;
@@ -200,7 +254,123 @@ std::string valueText(const Setting& s) {
           return std::to_string(*p);
         }
       },
-      s.ref);
+      ref);
+}
+
+std::string valueText(const SettingValue& value) {
+  return std::visit(
+      [](auto v) -> std::string {
+        using T = decltype(v);
+        if constexpr (std::is_same_v<T, std::string_view>) {
+          return std::string(v);
+        } else if constexpr (std::is_same_v<T, bool>) {
+          return v ? "true" : "false";
+        } else if constexpr (std::is_same_v<T, double>) {
+          return number(v);
+        } else if constexpr (std::is_same_v<T, std::monostate>) {
+          return "unset";
+        } else {
+          return std::to_string(v);
+        }
+      },
+      value);
+}
+
+std::string shownValue(const SettingRef& ref) {
+  if (const auto* d = std::get_if<double*>(&ref)) {
+    // "-1.000000" for ordinary values, "1e-07" for tiny or huge ones.
+    const double a = std::abs(**d);
+    if (a == 0.0 || (a >= 1e-4 && a < 1e15)) return std::to_string(**d);
+    std::ostringstream out;
+    out << **d;
+    return out.str();
+  }
+  return valueText(ref);
+}
+
+void setDefaults(PlannerConfig& config, std::string_view mode) {
+  const bool paper = mode == "paper";
+  for (const SettingRow* r : allSettings()) assign(r->ref(config), paper ? r->paper : r->best);
+  if (paper && config.algorithm.orientation_aware) config.algorithm.relation = "map_oriented";
+}
+
+void applyMode(PlannerConfig& config, const std::string& mode, const GivenKeys& given) {
+  if (mode != "paper" && mode != "best") {
+    throw InvalidArgument("mode: expected paper or best, got '" + mode + "'");
+  }
+  const bool paper = mode == "paper";
+  for (const SettingRow* r : allSettings()) {
+    if (r->mode == ModeRule::kNone) continue;
+    if (r->mode == ModeRule::kSetsUnlessGiven && given.count(r->path) > 0) continue;
+    assign(r->ref(config), paper ? r->paper : r->best);
+  }
+  // The paper's relation is Algorithm 2 by position, or with the tool direction.
+  if (paper && config.algorithm.orientation_aware) config.algorithm.relation = "map_oriented";
+}
+
+void applySettings(PlannerConfig& config, SettingReader& reader, GivenKeys& given,
+                   const std::vector<const SettingRow*>& table) {
+  const auto read = [&](const SettingRow& row) {
+    const SettingRef ref = row.ref(config);
+    reader.read(row, ref);
+    std::string what = checkValue(row, ref);
+    if (!what.empty() && row.numeric()) what += ", got " + shownValue(ref);
+    if (!what.empty()) reader.fail(row.path, what);
+    given.emplace(row.path);
+  };
+  const SettingRow* mode = findSetting("algorithm.mode");
+  if (reader.has(*mode)) {
+    if (const SettingRow* o = findSetting("algorithm.orientation_aware"); reader.has(*o)) read(*o);
+    read(*mode);
+    applyMode(config, config.algorithm.mode, given);
+  }
+  for (const SettingRow* r : table) {
+    if (reader.has(*r)) read(*r);
+  }
+  const ConfigProblem p = checkConfig(config);
+  if (!p.key.empty()) reader.fail(p.key, p.what);
+}
+
+std::string settingsMarkdown() {
+  std::ostringstream out;
+  const auto cell = [](std::string text) {
+    std::string escaped;
+    for (const char c : text) escaped += c == '|' ? std::string("\\|") : std::string(1, c);
+    return escaped;
+  };
+  out << "| key | unit | default (best / paper) | allowed | meaning |\n";
+  out << "|---|---|---|---|---|\n";
+  const auto row = [&](const SettingRow& r, const std::string& owner) {
+    const std::string b = valueText(r.best);
+    const std::string p = valueText(r.paper);
+    out << "| `" << r.path << "` | " << cell(std::string(r.unit)) << " | " << cell(b)
+        << (p == b ? "" : " / " + cell(p)) << " | " << cell(rangeText(r)) << " | "
+        << cell(std::string(r.doc)) << owner << " |\n";
+  };
+  for (const SettingRow& r : coreSettings()) row(r, "");
+  for (const StrategyInfo& s : strategies()) {
+    for (const SettingRow& r : s.settings) {
+      // A row several strategies share is listed under the first.
+      bool first = true;
+      for (const StrategyInfo& t : strategies()) {
+        if (&t == &s) break;
+        for (const SettingRow& q : t.settings) first = first && &q != &r;
+      }
+      if (first) {
+        std::string owners;
+        for (const StrategyInfo& t : strategies()) {
+          for (const SettingRow& q : t.settings) {
+            if (&q == &r) {
+              owners +=
+                  (owners.empty() ? "" : ", ") + std::string(t.kind) + " " + std::string(t.name);
+            }
+          }
+        }
+        row(r, " (" + owners + ")");
+      }
+    }
+  }
+  return out.str();
 }
 
 }  // namespace placecover::pipeline

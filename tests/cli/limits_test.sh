@@ -215,7 +215,7 @@ fi
 # ---- Messages that named no file or key, or misnamed the problem.
 expect 2 "key 'reachability.samples': must be in [1, 1000000000] (docs/limits.md), got 0" -- \
   "$plan" "$(scenario zero.yaml "reachability: {samples: 0}")"
-expect 2 "key 'algorithm.edge_check_step': must be >= 0.0001" -- \
+expect 2 "key 'algorithm.edge_check_step': must be in [0.0001, 1]" -- \
   "$plan" "$(scenario step.yaml "algorithm: {edge_check_step: 1.0e-300}")"
 expect 2 "huge.urdf: joint 'j1' <limit lower=\"-1e300\">: must be within +-10000" -- \
   "$bin" reachmap build "$(robot huge -e 's/LOWER/-1e300/; s/UPPER/1e300/')" --samples 2000 \

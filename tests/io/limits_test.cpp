@@ -306,7 +306,8 @@ TEST(ScenarioLimits, ReachabilitySettingsNameTheirKey) {
                         "got 2147483647"));
   EXPECT_THAT(
       with("resolution: 1.0e-7"),
-      HasSubstr("key 'reachability.resolution': must be >= 0.001 (docs/limits.md), got 1e-07"));
+      HasSubstr(
+          "key 'reachability.resolution': must be in [0.001, 10] (docs/limits.md), got 1e-07"));
   EXPECT_THAT(
       with("directions: 1000"),
       HasSubstr("key 'reachability.directions': must be in [1, 256] (docs/limits.md), got 1000"));
@@ -317,7 +318,7 @@ TEST(ScenarioLimits, EdgeCheckStepNamesItsKey) {
   // Before: "segmentSteps: segment of ... needs too many samples" during planning.
   EXPECT_THAT(scenarioError(dir, scenario("poses: [[0, -0.75, 0]]",
                                           "algorithm: {edge_check_step: 1.0e-300}\n")),
-              HasSubstr("s.yaml: key 'algorithm.edge_check_step': must be >= 0.0001"));
+              HasSubstr("s.yaml: key 'algorithm.edge_check_step': must be in [0.0001, 1]"));
 }
 
 TEST(ScenarioLimits, JobAboveTheMemoryIsRefusedWithTheEstimate) {

@@ -2,10 +2,14 @@
 // built from plain data (no files) against the CLI's path through io.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "placecover/core/error.hpp"
 #include "placecover/coverage/tour_solver.hpp"
@@ -87,15 +91,167 @@ TEST(Registry, Mst2optIsNeverWorseThanTheMstWalk) {
 TEST(Settings, PathsAreUniqueAndDefaultsPassTheirOwnChecks) {
   PlannerConfig c;
   std::set<std::string> paths;
-  for (const Setting& s : settingsOf(c)) EXPECT_TRUE(paths.insert(s.path()).second) << s.path();
+  for (const SettingRow* r : allSettings()) {
+    EXPECT_TRUE(paths.insert(std::string(r->path)).second) << r->path;
+  }
   EXPECT_TRUE(paths.count("algorithm.n_guards") && paths.count("reachability.samples") &&
-              paths.count("task.clearance") && paths.count("seed"));
+              paths.count("task.clearance") && paths.count("seed") &&
+              paths.count("algorithm.verify_ik_attempts") &&
+              paths.count("algorithm.ilp_time_limit"));
   EXPECT_EQ(checkConfig(c).key, "");
   PlannerConfig paper;
   applyMode(paper, "paper");
   EXPECT_EQ(checkConfig(paper).key, "");
   EXPECT_EQ(paper.task.clearance, 0.0);
   EXPECT_EQ(paper.algorithm.tour, "mst");
+}
+
+// Each row binds its own member: no two rows write the same one.
+TEST(Settings, EveryRowBindsADistinctMember) {
+  PlannerConfig c;
+  std::set<const void*> members;
+  for (const SettingRow* r : allSettings()) {
+    const void* member = std::visit([](auto* p) -> const void* { return p; }, r->ref(c));
+    EXPECT_TRUE(members.insert(member).second) << r->path;
+  }
+}
+
+// Every number has a finite documented range (docs/limits.md) that its defaults lie in.
+TEST(Settings, EveryNumberHasAFiniteRangeHoldingItsDefaults) {
+  for (const SettingRow* r : allSettings()) {
+    if (!r->numeric()) continue;
+    EXPECT_TRUE(std::isfinite(r->range.min) && std::isfinite(r->range.max)) << r->path;
+    PlannerConfig best;
+    PlannerConfig paper;
+    applyMode(paper, "paper");
+    EXPECT_EQ(checkValue(*r, r->ref(best)), "") << r->path;
+    EXPECT_EQ(checkValue(*r, r->ref(paper)), "") << r->path;
+  }
+}
+
+// The per-mode defaults of the rows are what PlannerConfig() and applyMode() set.
+TEST(Settings, ModeDefaultsComeFromTheRows) {
+  PlannerConfig best;
+  PlannerConfig paper;
+  applyMode(paper, "paper");
+  for (const SettingRow* r : allSettings()) {
+    EXPECT_EQ(valueText(r->ref(best)), valueText(r->best)) << r->path;
+    EXPECT_EQ(valueText(r->ref(paper)), valueText(r->paper)) << r->path;
+    if (r->mode == ModeRule::kNone) {
+      EXPECT_EQ(valueText(r->best), valueText(r->paper)) << r->path;
+    }
+  }
+  // A mode change keeps a given clearance (ModeRule::kSetsUnlessGiven), not a given tour.
+  PlannerConfig c;
+  c.task.clearance = 0.03;
+  c.algorithm.tour = "mst_2opt";
+  applyMode(c, "paper", {"task.clearance", "algorithm.tour"});
+  EXPECT_EQ(c.task.clearance, 0.03);
+  EXPECT_EQ(c.algorithm.tour, "mst");
+  c.algorithm.orientation_aware = true;
+  applyMode(c, "paper");
+  EXPECT_EQ(c.algorithm.relation, "map_oriented");
+  EXPECT_EQ(c.task.clearance, 0.0);
+}
+
+// A strategy declares its own rows (strategies.def: PLACECOVER_SETTINGS); rows two strategies
+// share are one row, and `plan --list` lists them under each strategy.
+TEST(Settings, StrategiesDeclareTheirOwnRows) {
+  const auto rowsOf = [](std::string_view kind, std::string_view name) {
+    std::set<std::string> paths;
+    for (const SettingRow& r : findStrategy(kind, name).settings) paths.emplace(r.path);
+    return paths;
+  };
+  EXPECT_EQ(rowsOf("relation", "verified"),
+            (std::set<std::string>{"algorithm.reach_dilation", "algorithm.verify_ik_attempts"}));
+  EXPECT_EQ(rowsOf("selector", "ilp"), std::set<std::string>{"algorithm.ilp_time_limit"});
+  EXPECT_EQ(rowsOf("improve", "ilp"), std::set<std::string>{"algorithm.ilp_time_limit"});
+  EXPECT_EQ(rowsOf("edges", "birrt_lazy"), rowsOf("edges", "birrt_eager"));
+  EXPECT_EQ(rowsOf("edges", "birrt_lazy").count("algorithm.edge_time_limit"), 1U);
+  EXPECT_EQ(rowsOf("guards", "random"),
+            (std::set<std::string>{"algorithm.n_guards", "algorithm.f_max"}));
+  EXPECT_TRUE(rowsOf("tour", "mst").empty());
+  for (const SettingRow& r : coreSettings()) EXPECT_NE(r.path, "algorithm.edge_time_limit");
+  const std::vector<std::string> keys = sectionKeys("algorithm");
+  EXPECT_EQ(keys.size(), std::set<std::string>(keys.begin(), keys.end()).size());
+  EXPECT_EQ(unknownSetting("n_guards"),
+            "unknown setting 'n_guards' (did you mean 'algorithm.n_guards'?)");
+}
+
+// A reader of plain key -> text values, as the YAML, JSON and Python readers are of theirs.
+class TextSettings final : public SettingReader {
+ public:
+  explicit TextSettings(std::map<std::string, std::string> values) : values_(std::move(values)) {}
+  bool has(const SettingRow& row) const override { return values_.count(std::string(row.path)); }
+  void read(const SettingRow& row, const SettingRef& ref) override {
+    const std::string& v = values_.at(std::string(row.path));
+    std::visit(
+        [&](auto* p) {
+          using T = std::remove_pointer_t<decltype(p)>;
+          if constexpr (std::is_same_v<T, std::string>) {
+            *p = v;
+          } else if constexpr (std::is_same_v<T, bool>) {
+            *p = v == "true";
+          } else if constexpr (std::is_same_v<T, NameList>) {
+            *p = std::vector<std::string>{v};
+          } else {
+            *p = static_cast<T>(std::stod(v));
+          }
+        },
+        ref);
+  }
+  [[noreturn]] void fail(std::string_view path, const std::string& what) const override {
+    throw InvalidArgument(std::string(path) + ": " + what);
+  }
+
+ private:
+  std::map<std::string, std::string> values_;
+};
+
+// Adding a setting is one row: a fake table with one more row (here bound to an existing member
+// under a new key) is read, range-checked, listed and given like the real ones.
+TEST(Settings, AddingASettingIsOneRow) {
+  static constexpr SettingRow kExtra =
+      number("algorithm.demo_budget", "s", PLACECOVER_FIELD(algorithm.ilp_time_limit), 2.0,
+             aboveUpTo(0, 60, true), "a demo setting");
+  std::vector<const SettingRow*> table = allSettings();
+  table.push_back(&kExtra);
+  PlannerConfig c;
+  GivenKeys given;
+  TextSettings ok(std::map<std::string, std::string>{{"algorithm.demo_budget", "30"},
+                                                     {"algorithm.mode", "paper"}});
+  applySettings(c, ok, given, table);
+  EXPECT_EQ(c.algorithm.ilp_time_limit, 30.0);
+  EXPECT_EQ(c.algorithm.tour, "mst");  // the mode's defaults first
+  EXPECT_TRUE(given.count("algorithm.demo_budget") && given.count("algorithm.mode"));
+  EXPECT_EQ(rangeText(kExtra), "(0, 60]");
+  EXPECT_EQ(valueText(kExtra.best), "2");
+  TextSettings bad(std::map<std::string, std::string>{{"algorithm.demo_budget", "61"}});
+  try {
+    applySettings(c, bad, given, table);
+    FAIL() << "no throw";
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(),
+                 "algorithm.demo_budget: must be in (0, 60] (docs/limits.md), got 61.000000");
+  }
+}
+
+// docs/scenario-format.md's settings table is the rows (settingsMarkdown(), printed here when
+// they differ: paste it between the markers).
+TEST(Settings, TheDocTableIsTheRows) {
+  std::ifstream in(std::filesystem::path(PLACECOVER_SOURCE_DIR) / "docs/scenario-format.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  const std::string begin =
+      "<!-- settings table: generated from the rows (TheDocTableIsTheRows) -->\n";
+  const std::string end = "<!-- end of the settings table -->";
+  const std::size_t b = doc.find(begin);
+  const std::size_t e = doc.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  const std::string table = doc.substr(b + begin.size(), e - b - begin.size());
+  EXPECT_EQ(table, settingsMarkdown()) << "expected:\n" << settingsMarkdown();
 }
 
 TEST(Settings, ChecksRangesNamesAndRules) {
@@ -133,9 +289,9 @@ TEST(ConfigJson, RoundTripsEverySetting) {
   io::plannerConfigFromJson(doc, back, "doc");
   EXPECT_EQ(io::plannerConfigToJson(back), doc);
   PlannerConfig copy = c;
-  const auto a = settingsOf(copy);
-  const auto b = settingsOf(back);
-  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(valueText(a[i]), valueText(b[i]));
+  for (const SettingRow* r : allSettings()) {
+    EXPECT_EQ(valueText(r->ref(copy)), valueText(r->ref(back))) << r->path;
+  }
 }
 
 TEST(ConfigJson, ModeFirstThenTheGivenKeys) {
@@ -165,11 +321,28 @@ TEST(ConfigJson, RejectsUnknownKeysWrongTypesAndBrokenRules) {
   EXPECT_EQ(message({{"algorithm", {{"n_guards", "3"}}}}),
             "cfg.json: key 'algorithm.n_guards': expected an integer");
   EXPECT_EQ(message({{"task", {{"coverage_radius", -1.0}}}}),
-            "cfg.json: key 'task.coverage_radius': must be > 0");
+            "cfg.json: key 'task.coverage_radius': must be in (0, 10] (docs/limits.md), got "
+            "-1.000000");
   EXPECT_EQ(message({{"seed", -3}}), "cfg.json: key 'seed': expected an integer >= 0");
   EXPECT_EQ(message({{"algorithm", {{"relation", "map"}}}}),
             "cfg.json: key 'algorithm.selector': lazy needs relation verified, got map");
   EXPECT_EQ(message({{"bogus", 1}}), "cfg.json: key 'bogus': unknown setting");
+  // The fuzz findings of issue 22: accepted before, refused by the rows' ranges now.
+  EXPECT_EQ(message({{"task", {{"coverage_radius", 1e30}}}}),
+            "cfg.json: key 'task.coverage_radius': must be in (0, 10] (docs/limits.md), got 1e+30");
+  EXPECT_EQ(message({{"task", {{"standoff", 1e30}}}}),
+            "cfg.json: key 'task.standoff': must be in [0, 10] (docs/limits.md), got 1e+30");
+  EXPECT_EQ(message({{"reachability", {{"resolution", 1e30}}}}),
+            "cfg.json: key 'reachability.resolution': must be in [0.001, 10] (docs/limits.md), "
+            "got 1e+30");
+  EXPECT_EQ(message({{"algorithm", {{"edge_time_limit", 1e30}}}}),
+            "cfg.json: key 'algorithm.edge_time_limit': must be in (0, 3600] (docs/limits.md), got "
+            "1e+30");
+  EXPECT_EQ(message({{"algorithm", {{"simplification_steps", 2147483647}}}}),
+            "cfg.json: key 'algorithm.simplification_steps': must be in [0, 1000000] "
+            "(docs/limits.md), got 2147483647");
+  EXPECT_EQ(message({{"algorithm", {{"mode", "paper"}, {"orientation_aware", true}}}}),
+            "no error");  // orientation_aware is read before the mode's relation is chosen
 }
 
 // A Problem from plain data (the robot, meshes, points and poses the scenario file describes)
@@ -178,7 +351,7 @@ TEST(Plan, ProblemFromPlainDataPlansWhatTheScenarioPlans) {
   useTestCache();
   for (const std::string mode : {"paper", "best"}) {
     io::Scenario scenario = io::loadScenario(smallScenario());
-    io::applyMode(scenario, mode);
+    pipeline::applyMode(scenario.config, mode, scenario.given);
     const io::PreparedScenario prepared = io::prepareScenario(scenario, 5);
     const placement::Solution via_io = io::runPlanner(prepared, io::paperPlanners(scenario));
 
@@ -187,12 +360,12 @@ TEST(Plan, ProblemFromPlainDataPlansWhatTheScenarioPlans) {
     Problem problem;
     problem.robot = scenario.robot;
     problem.environment = scenario.environment;
-    problem.targets = sampleTargets(surface, scenario.algorithm.target_points, 5);
+    problem.targets = sampleTargets(surface, scenario.config.algorithm.target_points, 5);
     problem.poses = scenario.explicit_poses;
     const auto grid = placement::gridPoses(scenario.regions);
     problem.poses.insert(problem.poses.end(), grid.begin(), grid.end());
     problem.map = prepared.map;
-    PlannerConfig config = io::plannerConfig(scenario);
+    PlannerConfig config = scenario.config;
     config.seed = 5;
     int reported = 0;
     placement::CombinedProgress progress = [&](const placement::Solution&) { ++reported; };
@@ -209,7 +382,7 @@ TEST(Plan, ProblemFromPlainDataPlansWhatTheScenarioPlans) {
 TEST(Plan, RejectsABadConfigAndAnIncompleteProblem) {
   useTestCache();
   const io::PreparedScenario prepared = io::prepareScenario(io::loadScenario(smallScenario()), 1);
-  PlannerConfig config = io::plannerConfig(prepared.scenario);
+  PlannerConfig config = prepared.scenario.config;
   config.algorithm.selector = "random";
   EXPECT_THROW(plan(prepared, config), InvalidArgument);
   Problem empty;

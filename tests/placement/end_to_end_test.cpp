@@ -36,7 +36,7 @@ PlanRun plan(std::uint64_t seed, const std::string& mode = "best") {
   }();
   (void)cache_set;
   io::Scenario scenario = io::loadScenario(kSmall);
-  io::applyMode(scenario, mode);
+  pipeline::applyMode(scenario.config, mode, scenario.given);
   PlanRun r{io::prepareScenario(std::move(scenario), seed), {}};
   r.solution = io::runPlanner(r.prepared, io::paperPlanners(r.prepared.scenario));
   return r;
@@ -131,7 +131,7 @@ TEST(ScenarioErrors, BadScenariosNameTheProblem) {
   }
   EXPECT_EQ(err("d.yaml", base + "targets: [{rectangle: {size: [1, 1]}}]\n"
                                  "task: {coverage_radius: -1}\n"),
-            ": key 'task.coverage_radius': must be > 0, got -1.000000");
+            ": key 'task.coverage_radius': must be in (0, 10] (docs/limits.md), got -1.000000");
   EXPECT_EQ(err("d2.yaml", base + "targets: [{rectangle: {size: [1, 1]}}]\n"
                                   "task: {clearance: -0.01}\n"),
             ": key 'task.clearance': must be in [0, 10] (docs/limits.md), got -0.010000");
@@ -297,7 +297,7 @@ TEST(ScenarioErrors, GivenMapMustMatchTheExplicitSettings) {
 io::PreparedScenario fakePrepared() {
   io::PreparedScenario p;
   p.G.resize(7, Eigen::Isometry3d::Identity());
-  p.scenario.algorithm.lambda = 0.05;
+  p.scenario.config.algorithm.lambda = 0.05;
   io::TargetSurface hood;
   hood.name = "hood";
   hood.obstacle = true;

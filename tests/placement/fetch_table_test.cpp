@@ -65,10 +65,10 @@ class FetchTable : public ::testing::Test {
 
 TEST_F(FetchTable, WipesTheWholeTableTopAndPassesAnIndependentRecheck) {
   io::Scenario scenario = io::loadScenario(scenario_file_);
-  const std::uint64_t seed = scenario.seed;
+  const std::uint64_t seed = scenario.config.seed;
   const io::PreparedScenario p = io::prepareScenario(std::move(scenario), seed);
   const placement::Solution sol = io::runPlanner(p, io::paperPlanners(p.scenario));
-  ASSERT_EQ(p.scenario.algorithm.mode, "best");
+  ASSERT_EQ(p.scenario.config.algorithm.mode, "best");
   ASSERT_EQ(sol.target_count, p.targets->size());
   EXPECT_EQ(sol.covered.size(), sol.target_count);
   EXPECT_DOUBLE_EQ(sol.coverage(), 1.0);

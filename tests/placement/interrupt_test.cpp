@@ -23,7 +23,7 @@ PreparedScenario prepared(const std::string& mode) {
   }();
   (void)cache_set;
   Scenario scenario = loadScenario(kSmall);
-  applyMode(scenario, mode);
+  pipeline::applyMode(scenario.config, mode, scenario.given);
   return prepareScenario(std::move(scenario), 3);
 }
 

@@ -34,7 +34,7 @@ TEST(PaperMode, SmallScenarioSolutionsAreTheRecordedOnes) {
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     io::Scenario s = io::loadScenario(std::filesystem::path(PLACECOVER_SOURCE_DIR) /
                                       "scenarios/small_humanoid/scenario.yaml");
-    io::applyMode(s, "paper");
+    pipeline::applyMode(s.config, "paper", s.given);
     const io::PreparedScenario p = io::prepareScenario(std::move(s), seed);
     const placement::Solution sol = io::runPlanner(p, io::paperPlanners(p.scenario));
     const auto& want = recorded[seed - 1];

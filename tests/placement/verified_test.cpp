@@ -50,7 +50,7 @@ class Verified : public ::testing::Test {
   }
   static VerifiedRelation relation(VerifySettings vs = {}) {
     const auto& p = *prepared_;
-    return {p.validator, *p.targets, p.G, *p.map, p.scenario.task, vs, p.seed};
+    return {p.validator, *p.targets, p.G, *p.map, p.scenario.config.task, vs, p.seed};
   }
   // rel.solution(g, t) is a valid configuration whose tool focus covers T's point t.
   static void expectWitness(const VerifiedRelation& rel, const coverage::TargetPoints& T,
@@ -63,8 +63,9 @@ class Verified : public ::testing::Test {
     ASSERT_TRUE(p.validator->isValid(vd, *q, p.G[g]));
     robot::toolForwardKinematics(p.validator->robot(), rd, *q);
     const Eigen::Vector3d focus =
-        coverage::toolFocus(p.validator->robot(), rd, p.G[g], p.scenario.task.standoff);
-    EXPECT_LT((focus - T.p_W[static_cast<std::size_t>(t)]).norm(), p.scenario.task.coverage_radius);
+        coverage::toolFocus(p.validator->robot(), rd, p.G[g], p.scenario.config.task.standoff);
+    EXPECT_LT((focus - T.p_W[static_cast<std::size_t>(t)]).norm(),
+              p.scenario.config.task.coverage_radius);
   }
   static io::PreparedScenario* prepared_;
 };
@@ -94,9 +95,10 @@ TEST_F(Verified, BoundHoldsEveryPairTheIkCanCoverAndTheRelationAlmostEveryDirect
 TEST_F(Verified, BoundSetsEqualTheReachTestOverEveryPair) {
   const auto& p = *prepared_;
   const VerifiedRelation rel = relation();
-  const ReachBound reach(*p.map, VerifySettings{}.reach_dilation, p.scenario.task.normal_tolerance);
+  const ReachBound reach(*p.map, VerifySettings{}.reach_dilation,
+                         p.scenario.config.task.normal_tolerance);
   const ReachBound position(*p.map, VerifySettings{}.reach_dilation);
-  const double standoff = p.scenario.task.standoff;
+  const double standoff = p.scenario.config.task.standoff;
   std::size_t n = 0;
   std::size_t n_position = 0;
   for (std::size_t g = 0; g < rel.size(); ++g) {
@@ -145,7 +147,7 @@ TEST_F(Verified, PointsWithoutAnIkSolutionOfTheirOwnAreCoveredByWitnesses) {
   const coverage::TargetPoints T(p.targets->p_W, n);
   VerifySettings vs;
   vs.oriented_bound = false;  // the oriented bound rules the flipped points out
-  VerifiedRelation rel(p.validator, T, p.G, *p.map, p.scenario.task, vs, p.seed);
+  VerifiedRelation rel(p.validator, T, p.G, *p.map, p.scenario.config.task, vs, p.seed);
   rel.verifyEverything();
   std::size_t witnessed = 0;
   for (std::size_t g = 0; g < rel.size(); ++g) {
@@ -251,7 +253,7 @@ TEST_F(Verified, IlpNeedsNoMorePlacementsThanTheGreedyAndPlansCoverEverything) {
 TEST_F(Verified, SameSeedSameSolutionAtOneAndTwoThreadsInBothModes) {
   for (const std::string mode : {"paper", "best"}) {
     io::PreparedScenario p = *prepared_;
-    io::applyMode(p.scenario, mode);
+    pipeline::applyMode(p.scenario.config, mode, p.scenario.given);
     auto run = [&](int threads) {
       tbb::global_control c(tbb::global_control::max_allowed_parallelism, threads);
       const Solution s = io::runPlanner(p, io::paperPlanners(p.scenario));
@@ -320,18 +322,18 @@ TEST(ScenarioStrategy, ClearanceDefaultsToOneCentimetreInModeBestOnly) {
                            "\nplacements: {poses: [[0, -0.75, 0]]}\n"
                            "targets: [{rectangle: {size: [1, 1]}}]\n";
   io::Scenario best = io::loadScenario(dir.write("a.yaml", base));
-  EXPECT_EQ(best.task.clearance, io::kBestModeClearance);
-  io::applyMode(best, "paper");
-  EXPECT_EQ(best.task.clearance, 0.0);
-  io::applyMode(best, "best");
-  EXPECT_EQ(best.task.clearance, io::kBestModeClearance);
-  EXPECT_EQ(
-      io::loadScenario(dir.write("b.yaml", base + "algorithm: {mode: paper}\n")).task.clearance,
-      0.0);
+  EXPECT_EQ(best.config.task.clearance, io::kBestModeClearance);
+  pipeline::applyMode(best.config, "paper", best.given);
+  EXPECT_EQ(best.config.task.clearance, 0.0);
+  pipeline::applyMode(best.config, "best", best.given);
+  EXPECT_EQ(best.config.task.clearance, io::kBestModeClearance);
+  EXPECT_EQ(io::loadScenario(dir.write("b.yaml", base + "algorithm: {mode: paper}\n"))
+                .config.task.clearance,
+            0.0);
   io::Scenario given = io::loadScenario(dir.write("c.yaml", base + "task: {clearance: 0.002}\n"));
-  EXPECT_EQ(given.task.clearance, 0.002);
-  io::applyMode(given, "paper");
-  EXPECT_EQ(given.task.clearance, 0.002);
+  EXPECT_EQ(given.config.task.clearance, 0.002);
+  pipeline::applyMode(given.config, "paper", given.given);
+  EXPECT_EQ(given.config.task.clearance, 0.002);
 }
 
 TEST(ScenarioStrategy, UnknownOrContradictoryNamesAreOneLineErrors) {
@@ -344,8 +346,8 @@ TEST(ScenarioStrategy, UnknownOrContradictoryNamesAreOneLineErrors) {
     const auto f = dir.write(name, base + "algorithm: " + algorithm + "\n");
     try {
       const io::Scenario s = io::loadScenario(f);
-      return "(no error) " + s.algorithm.mode + " " + s.algorithm.selector + " " +
-             s.algorithm.relation + " " + s.algorithm.improve;
+      return "(no error) " + s.config.algorithm.mode + " " + s.config.algorithm.selector + " " +
+             s.config.algorithm.relation + " " + s.config.algorithm.improve;
     } catch (const Error& e) {
       return std::string(e.what()).substr(f.string().size());
     }

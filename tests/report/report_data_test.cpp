@@ -73,7 +73,7 @@ TEST_F(ReportData, TopLevelKeysFormatAndVersion) {
   EXPECT_DOUBLE_EQ(data()["metrics"]["coverage"].get<double>(),
                    solution()["metrics"]["coverage"].get<double>());
   EXPECT_TRUE(data()["metrics"]["runtime_s"].contains("trajectory_planning"));
-  EXPECT_DOUBLE_EQ(data()["task"]["standoff"].get<double>(), scenario_->task.standoff);
+  EXPECT_DOUBLE_EQ(data()["task"]["standoff"].get<double>(), scenario_->config.task.standoff);
 }
 
 TEST_F(ReportData, RobotCarriesTheUrdfAndTheFullJointNames) {
@@ -172,7 +172,8 @@ TEST_F(ReportData, PlacementMotionIsTheFullJointTrajectoryWithTimesAndFocusPath)
                                    Eigen::AngleAxisd(p["pose"]["yaw"], Eigen::Vector3d::UnitZ());
     for (const auto& g : parts[k]["guards"]) {
       robot::toolForwardKinematics(model(), rd, vec(g["joints"]));
-      const Eigen::Vector3d f = coverage::toolFocus(model(), rd, X_WB, scenario_->task.standoff);
+      const Eigen::Vector3d f =
+          coverage::toolFocus(model(), rd, X_WB, scenario_->config.task.standoff);
       EXPECT_LT((f - vec(g["end_effector"])).norm(), 1e-6);
       double best = 1e9;
       for (std::size_t i = 0; i < p["focus_times"].size(); ++i) {

@@ -122,9 +122,9 @@ TEST(SolutionInputs, LoadScenarioTextMatchesTheFileAndNamesThePath) {
   EXPECT_EQ(b.targets.size(), a.targets.size());
   EXPECT_EQ(b.environment.size(), a.environment.size());
   EXPECT_EQ(b.explicit_poses.size(), a.explicit_poses.size());
-  EXPECT_EQ(b.algorithm.target_points, a.algorithm.target_points);
-  EXPECT_EQ(b.task.standoff, a.task.standoff);
-  EXPECT_EQ(b.seed, a.seed);
+  EXPECT_EQ(b.config.algorithm.target_points, a.config.algorithm.target_points);
+  EXPECT_EQ(b.config.task.standoff, a.config.task.standoff);
+  EXPECT_EQ(b.config.seed, a.config.seed);
   const auto error = [](const std::string& text) {
     try {
       io::loadScenarioText(text, "/somewhere/plan.yaml");

@@ -23,7 +23,7 @@ inline std::size_t recheckPlan(const io::PreparedScenario& p, const placement::S
   std::vector<constraints::ValidatorData> vd;
   for (const auto* v : validators) vd.emplace_back(*v);
   robot::RobotData rd(model);
-  const double delta = p.scenario.task.coverage_radius;
+  const double delta = p.scenario.config.task.coverage_radius;
   std::vector<char> covered(p.targets->size(), 0);
   for (const auto& part : sol.partials) {
     const auto& traj = part.plan.trajectory;
@@ -43,7 +43,7 @@ inline std::size_t recheckPlan(const io::PreparedScenario& p, const placement::S
       }
       robot::toolForwardKinematics(model, rd, g.q);
       const Eigen::Vector3d focus =
-          coverage::toolFocus(model, rd, part.X_WB, p.scenario.task.standoff);
+          coverage::toolFocus(model, rd, part.X_WB, p.scenario.config.task.standoff);
       EXPECT_LT((focus - g.p_W).norm(), 1e-9);
       for (int t : g.covered) {
         EXPECT_LT((p.targets->p_W[static_cast<std::size_t>(t)] - focus).norm(), delta);

@@ -44,6 +44,24 @@ inline constexpr double kMaxJointLimit = 1e4;
 /// Largest clearance (task.clearance, task.tool_clearance, an environment item's clearance), m:
 /// the robot geometry is padded by it.
 inline constexpr double kMaxClearance = 10.0;
+/// Largest task length (m): task.coverage_radius and task.standoff (a spray footprint of
+/// metres, never beyond a robot's reach).
+inline constexpr double kMaxTaskLength = 10.0;
+/// Coarsest map resolution (m, reachability.resolution): a voxel larger than any robot's reach
+/// holds no information.
+inline constexpr double kMaxResolution = 10.0;
+/// Coarsest edge re-validation step (rad or m, algorithm.edge_check_step).
+inline constexpr double kMaxCheckStep = 1.0;
+/// Longest BiRRT time per edge (s, algorithm.edge_time_limit): an hour.
+inline constexpr double kMaxEdgeTimeLimit = 3600.0;
+/// Longest CBC time of the set-cover step (s, algorithm.ilp_time_limit): a day.
+inline constexpr double kMaxIlpTimeLimit = 86400.0;
+/// Shortcut attempts per edge (algorithm.simplification_steps): each is a collision-checked
+/// segment, so the cap bounds the time per edge.
+inline constexpr int kMaxSimplificationSteps = 1'000'000;
+/// BiRRT samples per edge (algorithm.edge_max_samples): the trees hold every sample (about 200
+/// bytes each), so 10^7 samples are about 2 GB.
+inline constexpr std::uint64_t kMaxEdgeSamples = 10'000'000;
 /// The thread cap is the larger of this and 4 x the hardware threads.
 inline constexpr int kMinThreadCap = 256;
 

@@ -25,24 +25,6 @@ struct TargetSurface {
   bool obstacle = false;
 };
 
-/// Algorithm parameters (pipeline::AlgorithmConfig: the one definition, with units).
-using AlgorithmSettings = pipeline::AlgorithmConfig;
-
-/// How to obtain the reachability map.
-struct ReachabilitySource {
-  std::filesystem::path path;  ///< explicit map file; empty: use the cache
-  double resolution = 0.05;    ///< m
-  std::uint64_t samples = 1000000;
-  int directions = 48;
-  std::uint64_t seed = 0;
-  /// Which of resolution, samples, directions, seed the scenario gives explicitly (an explicit
-  /// map file must then have been built with that value).
-  bool resolution_given = false;
-  bool samples_given = false;
-  bool directions_given = false;
-  bool seed_given = false;
-};
-
 using pipeline::kBestModeClearance;
 
 /// A loaded, validated scenario.
@@ -57,13 +39,17 @@ struct Scenario {
   std::vector<TargetSurface> targets;             ///< world frame
   std::vector<Eigen::Isometry3d> explicit_poses;  ///< placements.poses
   std::vector<placement::GroundRegion> regions;   ///< placements.grid
-  coverage::TaskSettings task;
-  /// task.clearance was given; otherwise it is the mode's default (kBestModeClearance in mode
-  /// best, 0 in mode paper, which had none).
-  bool clearance_given = false;
-  AlgorithmSettings algorithm;
-  ReachabilitySource reachability;
-  std::uint64_t seed = 1;
+  /// Every setting (seed, task, algorithm, reachability): the rows of the settings table
+  /// (pipeline/settings.hpp), read by pipeline::applySettings.
+  pipeline::PlannerConfig config;
+  /// The setting keys the file gives ("task.clearance", "reachability.resolution"); a mode
+  /// change keeps a given task.clearance, a given map must match given reachability keys.
+  pipeline::GivenKeys given;
+  /// reachability.path: an explicit map file; empty: the cache, built from config.map.
+  std::filesystem::path map_path;
+
+  /// Whether the file gives setting @p path.
+  bool isGiven(std::string_view path) const { return given.count(path) > 0; }
 };
 
 /// Loads a scenario. @throws ParseError naming the file and key for any bad input: missing

@@ -38,9 +38,6 @@ PreparedScenario prepareScenario(Scenario scenario, std::uint64_t seed,
 /// collision model, validator, candidate poses and map are shared with @p prepared.
 PreparedScenario reseedScenario(const PreparedScenario& prepared, std::uint64_t seed);
 
-/// The scenario's settings as the pipeline's one config tree (seed: the scenario's).
-pipeline::PlannerConfig plannerConfig(const Scenario& scenario);
-
 /// The planner pieces the scenario's settings name (pipeline::makePlanners).
 coverage::CoveragePlanners paperPlanners(const Scenario& scenario);
 
@@ -49,10 +46,6 @@ placement::CombinedSettings combinedSettings(const Scenario& scenario, std::uint
 
 /// Settings of the verified planner (mode best) from the scenario.
 placement::VerifiedPlanSettings verifiedSettings(const Scenario& scenario);
-
-/// Sets algorithm.mode to @p mode ("paper" | "best") with that mode's selector, relation and
-/// pruning defaults (the CLI's --mode). @throws InvalidArgument for another name.
-void applyMode(Scenario& scenario, const std::string& mode);
 
 /// Why @p solution covers no target point (empty when it covers some): one line naming the phase
 /// that came up empty and its likely cause. Phases: "reachability relation" (no candidate pose

@@ -4,53 +4,55 @@
 /// and the rules that tie settings together (modes, strategy names).
 
 #include <cstdint>
+#include <set>
 #include <string>
 
 #include "placecover/coverage/coverage_types.hpp"
 
 namespace placecover::pipeline {
 
-/// Algorithm settings (the paper's names; units in the comments). The defaults are mode best's;
-/// applyMode() sets a mode's defaults.
+/// Algorithm settings (the paper's names). Units, defaults per mode, ranges and meanings are the
+/// rows of the settings table (src/pipeline/settings.cpp and the rows strategies declare);
+/// PlannerConfig() sets mode best's defaults from them.
 struct AlgorithmConfig {
-  int target_points = 1200;  ///< |T|
-  double lambda = 0.05;      ///< reachability-map quality threshold in [0, 1)
+  int target_points{};  ///< |T|
+  double lambda{};      ///< reachability-map quality threshold
   /// Algorithm 2 queries the map by position only, as in the paper (false), or with the tool
   /// facing the surface (true; needs a densely sampled map).
-  bool orientation_aware = false;
-  int n_guards = 10;                       ///< guard candidates per sampled point
-  int f_max = 10;                          ///< consecutive guard failures before stopping
-  double edge_time_limit = 1.0;            ///< s, per BiRRT edge
-  int simplification_steps = 0;            ///< OMPL shortcutting effort (0: OMPL's default)
-  int max_placements = 0;                  ///< 0: no limit
-  double coverage_target = 1.0;            ///< stop at this fraction of the points (1: all)
-  std::uint64_t edge_max_samples = 20000;  ///< BiRRT sample budget per edge (0: time only)
-  double edge_check_step = 0.01;           ///< rad or m: dense re-validation step of edge paths
+  bool orientation_aware{};
+  int n_guards{};                    ///< guard candidates per sampled point (guards random)
+  int f_max{};                       ///< consecutive guard failures before stopping (random)
+  double edge_time_limit{};          ///< s, per BiRRT edge (edges birrt_*)
+  int simplification_steps{};        ///< OMPL shortcutting effort (edges birrt_*)
+  int max_placements{};              ///< 0: no limit
+  double coverage_target{};          ///< stop at this fraction of the points (1: all)
+  std::uint64_t edge_max_samples{};  ///< BiRRT sample budget per edge (edges birrt_*)
+  double edge_check_step{};          ///< rad or m: dense re-validation step of edge paths
   /// "paper": the published method bit for bit (map relation, greedy); "best" (default): the
   /// verified relation with the lazy greedy selector and redundancy pruning.
-  std::string mode = "best";
-  std::string guards = "random";      ///< guard sampler (registry kind "guards")
-  std::string selector = "lazy";      ///< greedy | lazy | ilp (mode paper: greedy)
-  std::string relation = "verified";  ///< map | map_oriented | verified (mode paper: map*)
-  std::string improve = "ilp";        ///< none | ilp: set-cover step after the greedy (verified)
-  std::string edges = "birrt_lazy";   ///< birrt_eager (every pair, paper) | birrt_lazy
-  std::string tour = "exact_2opt";    ///< mst (paper) | exact_2opt
-  bool prune_guards = true;           ///< drop redundant guards before edges (mode best)
-  int reach_dilation = 1;             ///< voxels added to the map's reach bound (verified)
-  int verify_ik_attempts = 4;         ///< IK attempts per verified pair
-  bool prune_redundant = true;        ///< drop redundant partial solutions (mode best)
-  double ilp_time_limit = 10.0;       ///< s, CBC limit of selector ilp
-  /// joint (paper) | tool (best): edge shortcuts must shorten the joint-space path or the tool
-  /// path (the length the tour uses).
-  std::string shortcut_cost = "tool";
+  std::string mode;
+  std::string guards;        ///< guard sampler (registry kind "guards")
+  std::string selector;      ///< registry kind "selector"
+  std::string relation;      ///< registry kind "relation"
+  std::string improve;       ///< registry kind "improve": the step after the selector
+  std::string edges;         ///< registry kind "edges"
+  std::string tour;          ///< registry kind "tour"
+  bool prune_guards{};       ///< drop redundant guards before edges
+  int reach_dilation{};      ///< voxels added to the map's reach bound (relation verified)
+  int verify_ik_attempts{};  ///< IK attempts per verified pair (relation verified)
+  bool prune_redundant{};    ///< drop redundant partial solutions
+  double ilp_time_limit{};   ///< s, CBC limit (selector ilp, improve ilp)
+  /// joint | tool: edge shortcuts must shorten the joint-space path or the tool path (the
+  /// length the tour uses).
+  std::string shortcut_cost;
 };
 
-/// How a reachability map is built (when it is not given).
+/// How a reachability map is built (when it is not given): scenario section `reachability`.
 struct MapConfig {
-  double resolution = 0.05;  ///< m, voxel edge
-  std::uint64_t samples = 1000000;
-  int directions = 48;
-  std::uint64_t seed = 0;
+  double resolution{};  ///< m, voxel edge
+  std::uint64_t samples{};
+  int directions{};
+  std::uint64_t seed{};
 };
 
 /// Environment clearance (m) of mode best when no task.clearance is given.
@@ -58,16 +60,22 @@ inline constexpr double kBestModeClearance = 0.01;
 
 /// Every setting of a run.
 struct PlannerConfig {
-  std::uint64_t seed = 1;  ///< run seed: target points and every random choice of the planner
-  coverage::TaskSettings task{0.1, 0.35, 0.0, kBestModeClearance};
+  /// Mode best's defaults (the rows of the settings table).
+  PlannerConfig();
+  std::uint64_t seed{};  ///< run seed: target points and every random choice of the planner
+  coverage::TaskSettings task;
   AlgorithmConfig algorithm;
   MapConfig map;
 };
 
-/// Sets algorithm.mode to @p mode ("paper" | "best") with that mode's strategy and pruning
-/// defaults; the clearance too unless @p keep_clearance. @throws InvalidArgument for another
-/// name.
-void applyMode(PlannerConfig& config, const std::string& mode, bool keep_clearance = false);
+/// The keys of a config that the user gave ("task.clearance", "reachability.resolution").
+using GivenKeys = std::set<std::string, std::less<>>;
+
+/// Sets algorithm.mode to @p mode ("paper" | "best") and every setting a mode change sets to
+/// that mode's default (the rows' ModeRule: the strategy choices and pruning; task.clearance
+/// unless in @p given). In mode paper the relation is map_oriented when orientation_aware is set.
+/// @throws InvalidArgument for another name.
+void applyMode(PlannerConfig& config, const std::string& mode, const GivenKeys& given = {});
 
 /// Checks the rules between settings (a name's strategy exists, mode paper uses the paper's
 /// pieces, a selector other than greedy needs the verified relation, ...). @return the key

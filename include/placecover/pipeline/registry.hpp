@@ -13,6 +13,7 @@
 
 #include "placecover/coverage/coverage_planner.hpp"
 #include "placecover/pipeline/config.hpp"
+#include "placecover/pipeline/settings.hpp"
 
 namespace placecover::pipeline {
 
@@ -34,6 +35,9 @@ struct StrategyInfo {
   GuardFactory guards = nullptr;  ///< set for kind "guards"
   EdgeFactory edges = nullptr;    ///< set for kind "edges"
   TourFactory tour = nullptr;     ///< set for kind "tour"
+  /// The setting rows the strategy declares (strategies.def: PLACECOVER_SETTINGS), listed by
+  /// `plan --list` under its name; several strategies may share rows.
+  SettingRows settings = {};
 };
 
 /// Every registered strategy, kinds in the order above, names in registration order.

@@ -1,8 +1,21 @@
 // Guard sampler "random": the paper's Algorithm 4.
+#include "placecover/core/limits.hpp"
 #include "placecover/coverage/guard_sampler.hpp"
 #include "placecover/pipeline/registry.hpp"
 
 namespace placecover::pipeline {
+
+namespace {
+constexpr SettingRow kRows[] = {
+    number("algorithm.n_guards", "", PLACECOVER_FIELD(algorithm.n_guards), 10,
+           closed(1, limits::kMaxGuardsPerPoint, true), "guard candidates per sampled point"),
+    number("algorithm.f_max", "", PLACECOVER_FIELD(algorithm.f_max), 10,
+           closed(1, limits::kMaxGuardFailures, true),
+           "consecutive guard failures before stopping"),
+};
+}  // namespace
+
+SettingRows randomGuardSettings() { return rowsOf(kRows); }
 
 std::shared_ptr<const coverage::GuardSampler> makeRandomGuards(const PlannerConfig& config) {
   coverage::RandomGuardSettings gs;

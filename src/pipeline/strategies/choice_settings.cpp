@@ -1,0 +1,24 @@
+// The setting rows of the placement choices relation "verified" and selector / improve "ilp"
+// (their code is placement::VerifiedPlanner, configured by pipeline::verifiedSettings).
+#include "placecover/core/limits.hpp"
+#include "placecover/pipeline/settings.hpp"
+
+namespace placecover::pipeline {
+
+namespace {
+constexpr SettingRow kVerifiedRows[] = {
+    number("algorithm.reach_dilation", "", PLACECOVER_FIELD(algorithm.reach_dilation), 1,
+           closed(0, 8), "voxels added to the map's reach bound"),
+    number("algorithm.verify_ik_attempts", "", PLACECOVER_FIELD(algorithm.verify_ik_attempts), 4,
+           closed(1, 1000), "IK attempts per verified pose x point pair"),
+};
+constexpr SettingRow kSetCoverRows[] = {
+    number("algorithm.ilp_time_limit", "s", PLACECOVER_FIELD(algorithm.ilp_time_limit), 10.0,
+           aboveUpTo(0, limits::kMaxIlpTimeLimit, true), "CBC time limit of the set-cover step"),
+};
+}  // namespace
+
+SettingRows verifiedRelationSettings() { return rowsOf(kVerifiedRows); }
+SettingRows setCoverSettings() { return rowsOf(kSetCoverRows); }
+
+}  // namespace placecover::pipeline
