@@ -70,8 +70,6 @@ struct Scenario {
 std::vector<Eigen::Vector3d> toPoints(const Points& value, const std::string& what);
 /// @p points as a new (n, 3) numpy array.
 py::array_t<double> fromPoints(const std::vector<Eigen::Vector3d>& points);
-/// Base pose from (x, y, yaw) (z = 0), world frame.
-Eigen::Isometry3d planarPose(double x, double y, double yaw);
 /// A double array of any shape, C order.
 using PoseArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 /// Rows of (x, y, yaw) or (n, 4, 4) homogeneous matrices. @throws InvalidArgument
@@ -87,8 +85,6 @@ py::object toPython(const nlohmann::json& value);
 /// The settings of @p config as {"seed": ..., "task": {...}, "algorithm": {...},
 /// "reachability": {...}} (every setting of pipeline/settings.hpp).
 py::dict configToDict(pipeline::PlannerConfig config);
-/// The same tree as JSON.
-nlohmann::json configToJson(const pipeline::PlannerConfig& config);
 /// @p base with the settings of @p dict applied (nested by section or flat dotted keys; an
 /// algorithm.mode first resets that mode's defaults, as the CLI's --mode) and validated.
 /// @param keep_clearance the mode keeps task.clearance (it was given explicitly)

@@ -11,6 +11,7 @@
 #include "placecover/core/error.hpp"
 #include "placecover/core/log.hpp"
 #include "placecover/core/version.hpp"
+#include "placecover/geometry/se3.hpp"
 #include "placecover/io/robot_config.hpp"
 #include "placecover/pipeline/registry.hpp"
 #include "placecover/pipeline/settings.hpp"
@@ -55,19 +56,12 @@ py::array_t<double> fromPoints(const std::vector<Eigen::Vector3d>& points) {
   return out;
 }
 
-Eigen::Isometry3d planarPose(double x, double y, double yaw) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(x, y, 0.0);
-  return X;
-}
-
 std::vector<Eigen::Isometry3d> toPoses(const PoseArray& value, const std::string& what) {
   std::vector<Eigen::Isometry3d> out;
   if (value.ndim() == 2 && value.shape(1) == 3) {
     const auto r = value.unchecked<2>();
     for (py::ssize_t i = 0; i < r.shape(0); ++i) {
-      out.push_back(planarPose(r(i, 0), r(i, 1), r(i, 2)));
+      out.push_back(geometry::planarPose(r(i, 0), r(i, 1), r(i, 2)));
     }
   } else if (value.ndim() == 3 && value.shape(1) == 4 && value.shape(2) == 4) {
     const auto r = value.unchecked<3>();
@@ -97,7 +91,7 @@ Eigen::Isometry3d toPose(const PoseArray& value, const std::string& what) {
   const double* v = value.data();
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   if (value.ndim() == 1 && value.shape(0) == 3) {
-    X = planarPose(v[0], v[1], v[2]);
+    X = geometry::planarPose(v[0], v[1], v[2]);
   } else if (value.ndim() == 2 && value.shape(0) == 4 && value.shape(1) == 4) {
     X.matrix() = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(v);
   } else {
@@ -321,9 +315,9 @@ class BuildCallback {
   std::exception_ptr error_;
 };
 
-std::shared_ptr<Map> buildMap(const Robot& r, double resolution, std::uint64_t samples,
-                              int directions, std::uint64_t seed, int threads, bool cache,
-                              const py::object& progress) {
+std::shared_ptr<Map> buildRobotMap(const Robot& r, double resolution, std::uint64_t samples,
+                                   int directions, std::uint64_t seed, int threads, bool cache,
+                                   const py::object& progress) {
   reachability::BuildSettings bs;
   bs.resolution = resolution;
   bs.samples = samples;
@@ -377,7 +371,7 @@ void bindMap(py::module_& m) {
       m, "Map",
       "A reachability map: voxel grid in the robot base frame with the best normalised "
       "manipulability (quality in [0, 1], 0: never reached) overall and per tool direction.")
-      .def_static("build", &buildMap, "robot"_a, py::kw_only(), "resolution"_a = 0.05,
+      .def_static("build", &buildRobotMap, "robot"_a, py::kw_only(), "resolution"_a = 0.05,
                   "samples"_a = 1000000, "directions"_a = 48, "seed"_a = 0, "threads"_a = 0,
                   "cache"_a = false, "progress"_a = py::none(),
                   "Builds the map of a robot (the GIL is released). cache=True loads it from / "

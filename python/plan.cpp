@@ -12,14 +12,15 @@
 #include <utility>
 
 #include "bindings.hpp"
+#include "placecover/core/atomic_file.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/core/timer.hpp"
 #include "placecover/core/version.hpp"
+#include "placecover/io/bound.hpp"
 #include "placecover/io/config_json.hpp"
+#include "placecover/io/evaluation.hpp"
 #include "placecover/io/solution_json.hpp"
 #include "placecover/pipeline/settings.hpp"
-#include "placecover/placement/candidates.hpp"
-#include "placecover/reachability/map_cache.hpp"
 #include "thread_limit.hpp"
 
 namespace placecover::python {
@@ -145,10 +146,6 @@ py::dict configToDict(pipeline::PlannerConfig config) {
   return out;
 }
 
-nlohmann::json configToJson(const pipeline::PlannerConfig& config) {
-  return io::plannerConfigToJson(config);
-}
-
 pipeline::PlannerConfig configFromDict(pipeline::PlannerConfig c, const py::handle& dict,
                                        bool keep_clearance, std::set<std::string>* given) {
   if (!dict.is_none()) {
@@ -183,19 +180,15 @@ pipeline::PlannerConfig configFromDict(pipeline::PlannerConfig c, const py::hand
 
 namespace {
 
-/// pc.Problem: a problem from Python objects. Without a map, plan() loads or builds the map of
-/// the config's `reachability` settings through the CLI's map cache.
+/// pc.Problem: a problem from Python objects (pipeline::Problem). Without a map, plan() loads or
+/// builds the map of the config's `reachability` settings through the CLI's map cache.
 struct Problem {
   std::shared_ptr<Robot> robot;
-  std::vector<collision::EnvironmentMesh> environment;
-  std::shared_ptr<const coverage::TargetPoints> targets;
-  std::vector<Eigen::Isometry3d> poses;
   std::shared_ptr<Map> map;
+  pipeline::Problem problem;
 
-  std::mutex mutex;  // guards the prepared problem below (reused while clearance and map match)
+  std::mutex mutex;  // guards the last prepared problem (pipeline::prepare reuses its world)
   std::shared_ptr<const pipeline::PreparedProblem> prepared;
-  coverage::TaskSettings prepared_task;
-  pipeline::MapConfig prepared_map;
 };
 
 /// A plan's result with what it was planned on (for to_json()).
@@ -204,8 +197,6 @@ struct SolutionData {
   pipeline::PlannerConfig config;
   std::shared_ptr<const io::PreparedScenario> scenario;      ///< pc.plan(Scenario)
   std::shared_ptr<const pipeline::PreparedProblem> problem;  ///< pc.plan(Problem)
-  double map_seconds = 0.0;
-  double setup_seconds = 0.0;
 
   const pipeline::PreparedProblem& prepared() const {
     return scenario ? static_cast<const pipeline::PreparedProblem&>(*scenario) : *problem;
@@ -218,11 +209,6 @@ struct PartialRef {
   std::size_t index = 0;
   const placement::PartialSolution& get() const { return data->sol.partials[index]; }
 };
-
-bool sameMap(const pipeline::MapConfig& a, const pipeline::MapConfig& b) {
-  return a.resolution == b.resolution && a.samples == b.samples && a.directions == b.directions &&
-         a.seed == b.seed;
-}
 
 geometry::TriangleMesh toMesh(const Points& vertices, const py::handle& triangles,
                               const std::string& what) {
@@ -300,12 +286,17 @@ std::shared_ptr<Problem> makeProblem(std::shared_ptr<Robot> robot, const Points&
   if (!robot) throw InvalidArgument("Problem: expected a robot, got None");
   auto pr = std::make_shared<Problem>();
   pr->robot = std::move(robot);
-  pr->targets = toTargets(targets, normals);
-  pr->poses = toPoses(poses, "Problem poses");
-  if (pr->poses.empty()) throw InvalidArgument("Problem poses: expected at least one pose");
+  pr->problem.robot = pr->robot->modelPtr();
+  pr->problem.targets = toTargets(targets, normals);
+  pr->problem.poses = toPoses(poses, "Problem poses");
+  if (pr->problem.poses.empty()) {
+    throw InvalidArgument("Problem poses: expected at least one pose");
+  }
   if (!environment.is_none()) {
     std::size_t i = 0;
-    for (const auto& item : environment) pr->environment.push_back(toEnvironmentMesh(item, i++));
+    for (const auto& item : environment) {
+      pr->problem.environment.push_back(toEnvironmentMesh(item, i++));
+    }
   }
   if (map) {
     const auto& meta = map->map->metadata();
@@ -315,38 +306,23 @@ std::shared_ptr<Problem> makeProblem(std::shared_ptr<Robot> robot, const Points&
                             pr->robot->model().name() + "'");
     }
   }
+  if (map) {
+    pr->problem.map = map->map;
+    pr->problem.map_file = map->file;
+  }
   pr->map = std::move(map);
   return pr;
 }
 
-// Without the GIL. The problem's prepared form for @p c (reused when clearance and map match).
+// Without the GIL. pipeline::prepare() of @p pr for @p c (reusing the last prepared world).
 std::shared_ptr<const pipeline::PreparedProblem> prepareProblem(Problem& pr,
-                                                                const pipeline::PlannerConfig& c,
-                                                                double& map_seconds) {
+                                                                const pipeline::PlannerConfig& c) {
   const std::lock_guard lock(pr.mutex);
-  map_seconds = 0.0;
-  if (pr.prepared && pipeline::sameWorldTask(pr.prepared_task, c.task) &&
-      (pr.map || sameMap(pr.prepared_map, c.map))) {
-    return pr.prepared;
-  }
-  auto p = std::make_shared<pipeline::PreparedProblem>(
-      pipeline::prepareWorld(pr.robot->modelPtr(), pr.environment, pr.poses, c.task));
-  p->targets = pr.targets;
-  Stopwatch map_time;
-  if (pr.map) {
-    p->map = pr.map->map;
-  } else {
-    reachability::BuildSettings bs;
-    bs.resolution = c.map.resolution;
-    bs.samples = c.map.samples;
-    bs.num_directions = c.map.directions;
-    bs.seed = c.map.seed;
-    p->map = reachability::loadOrBuildMap(*p->collision, bs).map;
-  }
-  map_seconds = map_time.seconds();
+  pipeline::PrepareOptions options;
+  options.previous = pr.prepared.get();
+  auto p =
+      std::make_shared<const pipeline::PreparedProblem>(pipeline::prepare(pr.problem, c, options));
   pr.prepared = p;
-  pr.prepared_task = c.task;
-  pr.prepared_map = c.map;
   return p;
 }
 
@@ -355,7 +331,8 @@ std::shared_ptr<const pipeline::PreparedProblem> prepareProblem(Problem& pr,
 double yawOf(const Eigen::Isometry3d& X) { return std::atan2(X.linear()(1, 0), X.linear()(0, 0)); }
 
 nlohmann::json metricsJson(const SolutionData& d) {
-  return io::metricsToJson(d.prepared(), d.sol, d.map_seconds, d.setup_seconds);
+  return io::metricsToJson(d.prepared(), d.sol, d.prepared().map_seconds,
+                           d.prepared().prepare_seconds);
 }
 
 // The solution.json layout for a problem without scenario: no `scenario` and `inputs` (there
@@ -363,13 +340,13 @@ nlohmann::json metricsJson(const SolutionData& d) {
 nlohmann::json problemJson(const SolutionData& d) {
   const auto& p = *d.problem;
   const auto& model = *p.robot;
-  nlohmann::json doc = io::planToJson(p, d.sol, d.map_seconds, d.setup_seconds);
+  nlohmann::json doc = io::planToJson(p, d.sol, p.map_seconds, p.prepare_seconds);
   doc["problem"] = {{"source", "python"},
                     {"robot", model.name()},
                     {"robot_file", model.source()},
                     {"seed", d.config.seed},
                     {"environment_meshes", p.collision ? p.collision->numEnvironmentMeshes() : 0}};
-  doc["config"] = configToJson(d.config);
+  doc["config"] = io::plannerConfigToJson(d.config);
   return doc;
 }
 
@@ -421,14 +398,6 @@ class PlanCallback {
   std::exception_ptr error_;
 };
 
-bool sameWorld(const io::Scenario& a, const io::Scenario& b) {
-  const auto& r = a.reachability;
-  const auto& s = b.reachability;
-  return pipeline::sameWorldTask(a.task, b.task) && r.path == s.path &&
-         r.resolution == s.resolution && r.samples == s.samples && r.directions == s.directions &&
-         r.seed == s.seed;
-}
-
 void applyToScenario(io::Scenario& s, const pipeline::PlannerConfig& c) {
   s.seed = c.seed;
   s.task = c.task;
@@ -439,9 +408,8 @@ void applyToScenario(io::Scenario& s, const pipeline::PlannerConfig& c) {
   s.reachability.seed = c.map.seed;
 }
 
-std::shared_ptr<SolutionData> planScenario(Scenario& scen, std::optional<std::uint64_t> seed,
-                                           int threads, const py::object& progress,
-                                           const py::object& config) {
+// The scenario with the settings of the dict @p config applied.
+io::Scenario configured(const Scenario& scen, const py::object& config) {
   io::Scenario s = scen.scenario;
   if (!config.is_none()) {
     std::set<std::string> given;
@@ -449,11 +417,18 @@ std::shared_ptr<SolutionData> planScenario(Scenario& scen, std::optional<std::ui
     applyToScenario(s, c);
     s.clearance_given = s.clearance_given || given.count("task.clearance") > 0;
   }
+  return s;
+}
+
+std::shared_ptr<SolutionData> planScenario(Scenario& scen, std::optional<std::uint64_t> seed,
+                                           int threads, const py::object& progress,
+                                           const py::object& config) {
+  io::Scenario s = configured(scen, config);
   const std::uint64_t run_seed = seed.value_or(s.seed);
-  std::shared_ptr<const io::PreparedScenario> cached;
+  std::shared_ptr<const io::PreparedScenario> previous;
   {
     const std::lock_guard lock(scen.mutex);
-    cached = scen.prepared;
+    previous = scen.prepared;
   }
   auto data = std::make_shared<SolutionData>();
   PlanCallback callback(progress, data);
@@ -461,25 +436,11 @@ std::shared_ptr<SolutionData> planScenario(Scenario& scen, std::optional<std::ui
   {
     py::gil_scoped_release release;
     const auto limit = app::limitThreads(threads);
-    if (cached && sameWorld(cached->scenario, s)) {
-      Stopwatch t;
-      io::PreparedScenario p = *cached;
-      p.scenario = std::move(s);
-      p = io::reseedScenario(p, run_seed);
-      p.map_seconds = 0.0;
-      p.prepare_seconds = t.seconds();
-      prepared = std::make_shared<const io::PreparedScenario>(std::move(p));
-    } else {
-      prepared =
-          std::make_shared<const io::PreparedScenario>(io::prepareScenario(std::move(s), run_seed));
-    }
+    prepared = std::make_shared<const io::PreparedScenario>(
+        io::prepareScenario(std::move(s), run_seed, {}, previous.get()));
     data->scenario = prepared;
-    data->config = io::plannerConfig(prepared->scenario);
-    data->config.seed = run_seed;
-    data->map_seconds = prepared->map_seconds;
-    data->setup_seconds = prepared->prepare_seconds;
-    data->sol =
-        io::runPlanner(*prepared, io::paperPlanners(prepared->scenario), callback.progress());
+    data->config = prepared->config;
+    data->sol = pipeline::plan(*prepared, prepared->config, callback.progress());
   }
   callback.rethrow();
   {
@@ -500,9 +461,7 @@ std::shared_ptr<SolutionData> planProblem(Problem& pr, const py::object& config,
   {
     py::gil_scoped_release release;
     const auto limit = app::limitThreads(threads);
-    Stopwatch setup;
-    data->problem = prepareProblem(pr, c, data->map_seconds);
-    data->setup_seconds = setup.seconds();
+    data->problem = prepareProblem(pr, c);
     data->sol = pipeline::plan(*data->problem, c, callback.progress());
   }
   callback.rethrow();
@@ -517,16 +476,117 @@ std::shared_ptr<Problem> problemFromScenario(const Scenario& scen,
     py::gil_scoped_release release;
     const io::PreparedScenario p =
         io::prepareScenario(scen.scenario, seed.value_or(scen.scenario.seed));
-    pr->environment = p.scenario.environment;
-    pr->targets = p.targets;
-    pr->poses = p.scenario.explicit_poses;
-    const auto grid = placement::gridPoses(p.scenario.regions);
-    pr->poses.insert(pr->poses.end(), grid.begin(), grid.end());
+    pr->problem = p.problem;
+    pr->problem.given_keys.clear();  // the map is checked here; a plan's config is its own
+    pr->problem.source.clear();
+    pr->problem.targets = p.targets;
+    pr->problem.poses = pipeline::candidatePoses(p.problem);
+    pr->problem.regions.clear();
+    pr->problem.map = p.map;
     pr->map = std::make_shared<Map>();
     pr->map->map = p.map;
     pr->map->file = p.map_file;
+    pr->problem.map_file = p.map_file;
   }
   return pr;
+}
+
+// ---------------------------------------------------------------- bound(), evaluate()
+
+py::object boundScenario(const Scenario& scen, std::optional<std::uint64_t> seed,
+                         std::optional<double> coverage, double time_limit,
+                         const std::string& effort, bool cache, int threads,
+                         const py::object& config) {
+  pipeline::BoundSettings bs;
+  bs.coverage = coverage;
+  bs.time_limit_s = time_limit;
+  bs.use_cache = cache;
+  if (effort != "default" && effort != "exhaustive") {
+    throw InvalidArgument("bound: effort: expected default or exhaustive, got '" + effort + "'");
+  }
+  bs.effort = effort == "exhaustive" ? placement::VerifyEffort::kExhaustive
+                                     : placement::VerifyEffort::kDefault;
+  pipeline::checkBoundSettings(bs);
+  io::Scenario s = configured(scen, config);
+  nlohmann::json doc;
+  {
+    py::gil_scoped_release release;
+    const auto limit = app::limitThreads(threads);
+    const std::uint64_t run_seed = seed.value_or(s.seed);
+    const io::PreparedScenario p = io::prepareScenario(std::move(s), run_seed);
+    doc = io::boundToJson(p, pipeline::computeBound(p, p.config, bs));
+  }
+  return toPython(doc);
+}
+
+/// pc.Evaluation: the runs of pc.evaluate() and their statistics, as `placecover evaluate` writes
+/// them.
+struct EvaluationData {
+  pipeline::Evaluation evaluation;
+  nlohmann::json summary;         ///< summary.json
+  nlohmann::json first_solution;  ///< run_000/solution.json
+};
+
+std::shared_ptr<EvaluationData> evaluateScenario(const Scenario& scen, int runs,
+                                                 std::optional<std::uint64_t> seed, double coverage,
+                                                 bool bound, int threads,
+                                                 const py::object& config) {
+  io::Scenario s = configured(scen, config);
+  auto data = std::make_shared<EvaluationData>();
+  {
+    py::gil_scoped_release release;
+    const auto limit = app::limitThreads(threads);
+    pipeline::EvaluateSettings es;
+    es.runs = runs;
+    es.first_seed = seed.value_or(s.seed);
+    es.coverage_target = coverage;
+    es.bound = bound;
+    const io::PreparedScenario base = io::prepareScenario(s, es.first_seed);
+    pipeline::EvaluateCallbacks callbacks;
+    callbacks.on_run = [&](const pipeline::EvaluatedRun& run) {
+      if (run.index != 0) return;
+      io::PreparedScenario first_run = base;
+      static_cast<pipeline::PreparedProblem&>(first_run) = run.prepared;
+      first_run.config = run.config;
+      data->first_solution = io::solutionToJson(first_run, run.solution);
+    };
+    data->evaluation = pipeline::evaluate(base, base.problem, base.config, es, callbacks);
+    data->summary = io::summaryToJson(s, data->evaluation, "run_000/solution.json");
+  }
+  return data;
+}
+
+void bindEvaluation(py::module_& m) {
+  using Data = std::shared_ptr<EvaluationData>;
+  py::class_<EvaluationData, Data>(m, "Evaluation",
+                                   "The runs of pc.evaluate() and their statistics.")
+      .def_property_readonly("runs", [](const Data& d) { return d->evaluation.runs.size(); })
+      .def_property_readonly("interrupted", [](const Data& d) { return d->evaluation.interrupted; })
+      .def_property_readonly(
+          "metrics", [](const Data& d) { return toPython(d->summary["metrics"]); },
+          "{metric: {'mean', 'std'}} (summary.json's metrics)")
+      .def_property_readonly(
+          "summary", [](const Data& d) { return toPython(d->summary); }, "summary.json")
+      .def(
+          "runs_csv", [](const Data& d) { return io::runsCsv(d->evaluation.runs); },
+          "runs.csv as text")
+      .def(
+          "fig7_csv", [](const Data& d) { return io::fig7Csv(d->evaluation); }, "fig7.csv as text")
+      .def(
+          "fig8_csv", [](const Data& d) { return io::fig8Csv(d->evaluation); }, "fig8.csv as text")
+      .def(
+          "save",
+          [](const Data& d, const std::filesystem::path& folder) {
+            writeFileAtomic(folder / "runs.csv", io::runsCsv(d->evaluation.runs));
+            writeFileAtomic(folder / "fig7.csv", io::fig7Csv(d->evaluation));
+            writeFileAtomic(folder / "fig8.csv", io::fig8Csv(d->evaluation));
+            io::writeJson(folder / "run_000" / "solution.json", d->first_solution);
+            io::writeJson(folder / "summary.json", d->summary);
+          },
+          "folder"_a, "Writes the files of `placecover evaluate --out FOLDER` (atomically each).")
+      .def("__repr__", [](const Data& d) {
+        return "<placecover.Evaluation " + std::to_string(d->evaluation.runs.size()) + " runs>";
+      });
 }
 
 py::array_t<int> intArray(const std::vector<int>& v) {
@@ -557,13 +617,16 @@ void bindProblem(py::module_& m) {
                   "The problem a scenario describes for a seed (its target points, environment, "
                   "candidate poses and map).")
       .def_property_readonly("robot", [](const Problem& p) { return p.robot; })
-      .def_property_readonly("targets", [](const Problem& p) { return fromPoints(p.targets->p_W); })
-      .def_property_readonly("normals", [](const Problem& p) { return fromPoints(p.targets->n_W); })
-      .def_property_readonly("poses", [](const Problem& p) { return fromPlanarPoses(p.poses); })
+      .def_property_readonly("targets",
+                             [](const Problem& p) { return fromPoints(p.problem.targets->p_W); })
+      .def_property_readonly("normals",
+                             [](const Problem& p) { return fromPoints(p.problem.targets->n_W); })
+      .def_property_readonly("poses",
+                             [](const Problem& p) { return fromPlanarPoses(p.problem.poses); })
       .def_property_readonly("map", [](const Problem& p) { return p.map; })
       .def_property_readonly("environment_names", [](const Problem& p) {
         std::vector<std::string> names;
-        for (const auto& e : p.environment) names.push_back(e.name);
+        for (const auto& e : p.problem.environment) names.push_back(e.name);
         return names;
       });
 }
@@ -688,6 +751,17 @@ void bindSolution(py::module_& m) {
 void bindPlanning(py::module_& m) {
   bindProblem(m);
   bindSolution(m);
+  bindEvaluation(m);
+  m.def("bound", &boundScenario, "scenario"_a, py::kw_only(), "seed"_a = py::none(),
+        "coverage"_a = py::none(), "time_limit"_a = 60.0, "effort"_a = "default", "cache"_a = true,
+        "threads"_a = 0, "config"_a = py::none(),
+        "The fewest placements that cover the verified relation, as `placecover bound` "
+        "(bound.json as a dict; the relation is cached unless cache=False).");
+  m.def("evaluate", &evaluateScenario, "scenario"_a, py::kw_only(), "runs"_a = 10,
+        "seed"_a = py::none(), "coverage"_a = 0.967, "bound"_a = false, "threads"_a = 0,
+        "config"_a = py::none(),
+        "Plans the scenario for runs seeds from seed (the scenario's by default), as "
+        "`placecover evaluate` (the same runs.csv, summary.json and figures).");
   m.def("plan", &planScenario, "scenario"_a, py::kw_only(), "seed"_a = py::none(), "threads"_a = 0,
         "progress"_a = py::none(), "config"_a = py::none(),
         "Plans a scenario as `placecover plan` does (seed: the scenario's by default; threads 0: "

@@ -28,7 +28,7 @@ struct BoundOptions {
   std::string out;
 };
 
-void printCover(const char* what, const io::CoverBound& b, std::size_t coverable) {
+void printCover(const char* what, const pipeline::CoverBound& b, std::size_t coverable) {
   if (!b.feasible) {
     std::printf("%s: infeasible, only %zu points are coverable\n", what, coverable);
     return;
@@ -64,20 +64,21 @@ void addBoundCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", opts->out, "write OUT/bound.json");
   cmd->callback([opts, &exit_code] {
     const auto limit = limitThreads(opts->threads);
-    io::BoundSettings bs;
+    pipeline::BoundSettings bs;
     bs.coverage = opts->coverage;
     bs.time_limit_s = opts->time_limit;
     bs.use_cache = !opts->no_cache;
     bs.effort = opts->effort == "exhaustive" ? placement::VerifyEffort::kExhaustive
                                              : placement::VerifyEffort::kDefault;
-    io::checkBoundSettings(bs);
+    pipeline::checkBoundSettings(bs);
     io::Scenario scenario = io::loadScenario(opts->scenario);
     const auto file = std::filesystem::path(opts->out) / "bound.json";
     if (!opts->out.empty()) checkReplaceable(file);  // before the work, not after it
     const std::uint64_t seed = opts->seed.value_or(scenario.seed);
     const io::PreparedScenario prepared =
         io::prepareScenario(std::move(scenario), seed, statusLine);
-    const io::BoundResult r = io::computeBound(prepared, bs, statusLine);
+    const pipeline::BoundResult r =
+        pipeline::computeBound(prepared, prepared.config, bs, statusLine);
     std::printf(
         "verified relation: %zu poses x %zu points, %zu coverable (%.1f %%), %zu of %zu "
         "bound pairs coverable, %.2f s%s\n",

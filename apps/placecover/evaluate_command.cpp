@@ -11,7 +11,6 @@
 #include "commands.hpp"
 #include "messages.hpp"
 #include "placecover/core/atomic_file.hpp"
-#include "placecover/io/bound.hpp"
 #include "placecover/io/evaluation.hpp"
 #include "placecover/io/solution_json.hpp"
 #include "signals.hpp"
@@ -31,28 +30,6 @@ struct EvaluateOptions {
   bool bound = false;
 };
 
-std::string figureCsv(const nlohmann::json& summary) {
-  std::string out = "partial_solutions,coverage_mean,coverage_std\n";
-  const auto& f = summary["fig7"];
-  char buf[96];
-  for (std::size_t i = 0; i < f["k"].size(); ++i) {
-    std::snprintf(buf, sizeof(buf), "%d,%.6f,%.6f\n", f["k"][i].get<int>(),
-                  f["mean"][i].get<double>(), f["std"][i].get<double>());
-    out += buf;
-  }
-  return out;
-}
-
-std::string fig8Csv(const nlohmann::json& summary) {
-  std::string out = "runtime_s,coverage\n";
-  char buf[64];
-  for (const auto& p : summary["fig8"]["points"]) {
-    std::snprintf(buf, sizeof(buf), "%.6f,%.6f\n", p[0].get<double>(), p[1].get<double>());
-    out += buf;
-  }
-  return out;
-}
-
 // --runs: a whole number >= 1 (CLI::PositiveNumber's message prints DBL_MAX's 309 digits).
 const CLI::Validator kRunsCheck(
     [](std::string& value) -> std::string {
@@ -70,12 +47,10 @@ const CLI::Validator kRunsCheck(
     },
     "INT>=1");
 
-void printTable(const nlohmann::json& summary, const std::vector<io::RunMetrics>& runs) {
+void printTable(const pipeline::Evaluation& evaluation) {
   std::printf("\n%-32s %14s %14s\n", "metric", "mean", "std");
-  for (const auto& field : io::fieldsOf(runs)) {
-    const auto& ms = summary["metrics"][field.first];
-    std::printf("%-32s %14.4f %14.4f\n", field.first.c_str(), ms["mean"].get<double>(),
-                ms["std"].get<double>());
+  for (const auto& [name, ms] : evaluation.metrics) {
+    std::printf("%-32s %14.4f %14.4f\n", name.c_str(), ms.mean, ms.std);
   }
 }
 }  // namespace
@@ -101,7 +76,7 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
   cmd->callback([opts, &exit_code] {
     const auto limit = limitThreads(opts->threads);
     io::Scenario scenario = io::loadScenario(opts->scenario);
-    if (!opts->mode.empty()) io::applyMode(scenario, opts->mode);
+    if (!opts->mode.empty()) io::overrideMode(scenario, opts->mode);
     const std::filesystem::path out =
         opts->out.empty() ? "out/" + safeFolderName(scenario.name) + "-eval" : opts->out;
     for (const char* name : {"summary.json", "runs.csv", "fig7.csv", "fig8.csv"}) {
@@ -109,56 +84,54 @@ void addEvaluateCommand(CLI::App& app, int& exit_code) {
     }
     checkReplaceable(out / "run_000" / "solution.json");
     const std::uint64_t first = opts->seed.value_or(scenario.seed);
-    const auto planners = io::paperPlanners(scenario);
     const io::PreparedScenario base = io::prepareScenario(scenario, first);
     // From here on a signal keeps the runs done (before, there are none: the default action).
     std::optional<StopOnSignal> stop(std::in_place);
-    placement::CombinedProgress progress;
-    progress.should_stop = StopOnSignal::check();
-    std::vector<io::RunMetrics> runs;
-    for (int i = 0; i < opts->runs; ++i) {
-      const std::uint64_t seed = first + static_cast<std::uint64_t>(i);
-      const io::PreparedScenario prepared = io::reseedScenario(base, seed);
-      placement::Solution sol = io::runPlanner(prepared, planners, progress);
-      if (StopOnSignal::requested()) sol.interrupted = true;
-      if (i == 0) {
-        io::writeJson(out / "run_000" / "solution.json", io::solutionToJson(prepared, sol));
+    pipeline::EvaluateSettings es;
+    es.runs = opts->runs;
+    es.first_seed = first;
+    es.coverage_target = opts->coverage;
+    es.bound = opts->bound;
+    pipeline::EvaluateCallbacks callbacks;
+    callbacks.should_stop = StopOnSignal::check();
+    callbacks.on_run = [&](const pipeline::EvaluatedRun& run) {
+      if (run.index == 0) {
+        io::PreparedScenario first_run = base;
+        static_cast<pipeline::PreparedProblem&>(first_run) = run.prepared;
+        first_run.config = run.config;
+        io::writeJson(out / "run_000" / "solution.json",
+                      io::solutionToJson(first_run, run.solution));
       }
-      if (sol.interrupted) break;  // an unfinished run is no sample of the statistics
-      runs.push_back(io::runMetrics(sol, seed, opts->coverage));
-      if (opts->bound) {
-        io::BoundSettings bs;
-        bs.coverage = opts->coverage;
-        io::addBound(runs.back(), io::computeBound(prepared, bs));
-      }
+      if (!run.metrics) return;
       std::string bound;
       if (opts->bound) {
-        bound = ", optimum " + std::to_string(static_cast<int>(runs.back().bound_placements)) +
-                " (lower bound " + std::to_string(static_cast<int>(runs.back().bound_lower)) + ")";
+        bound = ", optimum " + std::to_string(static_cast<int>(run.metrics->bound_placements)) +
+                " (lower bound " + std::to_string(static_cast<int>(run.metrics->bound_lower)) + ")";
       }
       char line[192];
       std::snprintf(line, sizeof(line),
                     "run %d/%d (seed %llu): %zu partial solutions%s, coverage %.1f %%, %.1f s",
-                    i + 1, opts->runs, static_cast<unsigned long long>(seed), sol.partials.size(),
-                    bound.c_str(), 100.0 * sol.coverage(), sol.total_s);
+                    run.index + 1, opts->runs, static_cast<unsigned long long>(run.config.seed),
+                    run.solution.partials.size(), bound.c_str(), 100.0 * run.solution.coverage(),
+                    run.solution.total_s);
       statusLine(line);
-    }
-    const bool interrupted = StopOnSignal::requested();
-    const nlohmann::json summary =
-        io::summaryToJson(scenario, runs, "run_000/solution.json", opts->coverage, interrupted);
-    writeFileAtomic(out / "runs.csv", io::runsCsv(runs));
-    writeFileAtomic(out / "fig7.csv", figureCsv(summary));
-    writeFileAtomic(out / "fig8.csv", fig8Csv(summary));
+    };
+    const pipeline::Evaluation evaluation =
+        pipeline::evaluate(base, base.problem, base.config, es, callbacks);
+    const nlohmann::json summary = io::summaryToJson(scenario, evaluation, "run_000/solution.json");
+    writeFileAtomic(out / "runs.csv", io::runsCsv(evaluation.runs));
+    writeFileAtomic(out / "fig7.csv", io::fig7Csv(evaluation));
+    writeFileAtomic(out / "fig8.csv", io::fig8Csv(evaluation));
     io::writeJson(out / "summary.json", summary);
     stop.reset();  // the runs are kept: a signal now ends the process at once
-    printTable(summary, runs);
+    printTable(evaluation);
     std::printf("wrote %s/{summary.json,runs.csv,fig7.csv,fig8.csv,run_000/solution.json}\n",
                 out.string().c_str());
     if (StopOnSignal::requested()) {
       std::fflush(stdout);
-      statusLine("placecover: " + StopOnSignal::note() + ": kept " + std::to_string(runs.size()) +
-                 " of " + std::to_string(opts->runs) + " runs in " +
-                 (out / "summary.json").string());
+      statusLine("placecover: " + StopOnSignal::note() + ": kept " +
+                 std::to_string(evaluation.runs.size()) + " of " + std::to_string(opts->runs) +
+                 " runs in " + (out / "summary.json").string());
       exit_code = StopOnSignal::exitCode();
       return;
     }

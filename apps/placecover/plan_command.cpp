@@ -12,6 +12,7 @@
 #include "placecover/io/bound.hpp"
 #include "placecover/io/scenario_run.hpp"
 #include "placecover/io/solution_json.hpp"
+#include "placecover/pipeline/diagnose.hpp"
 #include "plan_list.hpp"
 #include "signals.hpp"
 #include "thread_limit.hpp"
@@ -47,10 +48,9 @@ void printSummary(const io::PreparedScenario& p, const placement::Solution& sol)
       p.candidates_total);
   std::printf(
       "runtime [s]: reachability %.3f, verification %.3f, guard sampling %.3f, trajectory "
-      "planning %.3f, TSP %.4f, map %.2f%s\n",
+      "planning %.3f, TSP %.4f, map %.2f (%s)\n",
       sol.reachability_s, sol.selection.verification_s, sol.guard_sampling_s,
-      sol.trajectory_planning_s, sol.tsp_s, p.map_seconds,
-      p.map_from_cache ? " (cached)" : " (built)");
+      sol.trajectory_planning_s, sol.tsp_s, p.map_seconds, pipeline::toString(p.map_origin));
   const auto& sel = sol.selection;
   if (sel.verified) {
     char cover[96];
@@ -70,7 +70,8 @@ void printSummary(const io::PreparedScenario& p, const placement::Solution& sol)
         sel.bound_pairs, sel.poses_touched, cover, sel.pruned_placements);
   }
   if (sol.covered.empty() && !sol.interrupted) {
-    std::printf("no target point covered: %s\n", io::noCoverageReason(p, sol).c_str());
+    std::printf("no target point covered: %s\n",
+                pipeline::noCoverageReason(p, p.config, sol, io::solidTargets(p.scenario)).c_str());
   }
 }
 }  // namespace
@@ -101,7 +102,7 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
     if (opts->scenario.empty()) throw CLI::RequiredError("SCENARIO");
     const auto limit = limitThreads(opts->threads);
     io::Scenario scenario = io::loadScenario(opts->scenario);
-    if (!opts->mode.empty()) io::applyMode(scenario, opts->mode);
+    if (!opts->mode.empty()) io::overrideMode(scenario, opts->mode);
     const std::string out = opts->out.empty() ? "out/" + safeFolderName(scenario.name) : opts->out;
     const auto file = std::filesystem::path(out) / "solution.json";
     checkReplaceable(file);  // before the work, not after it
@@ -119,14 +120,13 @@ void addPlanCommand(CLI::App& app, int& exit_code) {
       progressLine(line);
     };
     progress.should_stop = StopOnSignal::check();
-    placement::Solution sol =
-        io::runPlanner(prepared, io::paperPlanners(prepared.scenario), progress);
+    placement::Solution sol = pipeline::plan(prepared, prepared.config, progress);
     endProgress();
     if (StopOnSignal::requested()) sol.interrupted = true;
     nlohmann::json doc = io::solutionToJson(prepared, sol);
-    std::optional<io::BoundResult> bound;
+    std::optional<pipeline::BoundResult> bound;
     if (opts->bound && !sol.interrupted) {
-      bound = io::computeBound(prepared, {}, statusLine);
+      bound = pipeline::computeBound(prepared, prepared.config, {}, statusLine);
       doc["bound"] = io::boundSummaryJson(*bound);
     }
     io::writeJson(file, doc);

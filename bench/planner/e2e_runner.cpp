@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "placecover/io/evaluation.hpp"
+#include "placecover/io/scenario_run.hpp"
 
 int main(int argc, char** argv) {
   namespace io = placecover::io;
+  namespace pipeline = placecover::pipeline;
   const int runs = argc > 1 ? std::atoi(argv[1]) : 3;
   std::vector<std::string> files;
   for (int i = 2; i < argc; ++i) files.emplace_back(argv[i]);
@@ -22,18 +24,15 @@ int main(int argc, char** argv) {
   try {
     for (const auto& file : files) {
       io::Scenario scenario = io::loadScenario(file);
-      if (const char* mode = std::getenv("PLACECOVER_MODE")) io::applyMode(scenario, mode);
-      const auto planners = io::paperPlanners(scenario);
-      std::vector<io::RunMetrics> metrics;
+      if (const char* mode = std::getenv("PLACECOVER_MODE")) io::overrideMode(scenario, mode);
       const auto base = io::prepareScenario(scenario, scenario.seed);
       std::printf("%s: setup %.2f s, map %s in %.2f s\n", scenario.name.c_str(),
-                  base.prepare_seconds, base.map_from_cache ? "loaded" : "built", base.map_seconds);
-      for (int r = 0; r < runs; ++r) {
-        const std::uint64_t seed = scenario.seed + static_cast<std::uint64_t>(r);
-        const auto prepared = io::reseedScenario(base, seed);
-        metrics.push_back(io::runMetrics(io::runPlanner(prepared, planners), seed));
-      }
-      const auto summary = io::summaryToJson(scenario, metrics, "");
+                  base.prepare_seconds, pipeline::toString(base.map_origin), base.map_seconds);
+      pipeline::EvaluateSettings es;
+      es.runs = runs;
+      es.first_seed = scenario.seed;
+      const auto summary =
+          io::summaryToJson(scenario, pipeline::evaluate(base, base.problem, base.config, es), "");
       std::printf("%s, %d runs (mean +- std):\n", scenario.name.c_str(), runs);
       for (const char* key : {"runtime_total_s", "runtime_reachability_s", "runtime_verification_s",
                               "runtime_guard_sampling_s", "runtime_trajectory_planning_s",

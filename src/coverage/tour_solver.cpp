@@ -229,4 +229,8 @@ std::vector<int> ExactLocalTourSolver::solve(const Eigen::MatrixXd& cost, int st
   return tourCost(cost, b) < tourCost(cost, a) - kEps ? b : a;
 }
 
+std::vector<int> MstLocalTourSolver::solve(const Eigen::MatrixXd& cost, int start) const {
+  return improveTour(cost, MstTourSolver().solve(cost, start), kPasses);
+}
+
 }  // namespace placecover::coverage

@@ -1,32 +1,15 @@
 #include "placecover/io/evaluation.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <limits>
 
 #include "placecover/core/version.hpp"
-#include "placecover/io/bound.hpp"
 #include "placecover/io/solution_json.hpp"
 
 namespace placecover::io {
 
-void addBound(RunMetrics& m, const BoundResult& b) {
-  m.has_bound = true;
-  m.bound_placements = static_cast<double>(b.full.cover.chosen.size());
-  m.bound_lower = b.full.cover.lower_bound;
-  m.bound_at_coverage = m.bound_placements;
-  if (b.partial) {
-    m.bound_at_coverage = b.partial->feasible ? static_cast<double>(b.partial->cover.chosen.size())
-                                              : std::numeric_limits<double>::quiet_NaN();
-  }
-  m.bound_gap = m.partial_solutions - m.bound_lower;
-  m.bound_coverable_points = static_cast<double>(b.coverable_points);
-}
-
-std::string runsCsv(const std::vector<RunMetrics>& runs) {
+std::string runsCsv(const std::vector<pipeline::RunMetrics>& runs) {
   std::string out = "run,seed";
-  const auto fields = fieldsOf(runs);
+  const auto fields = pipeline::fieldsOf(runs);
   for (const auto& [name, field] : fields) out += "," + name;
   out += "\n";
   char buf[64];
@@ -41,9 +24,28 @@ std::string runsCsv(const std::vector<RunMetrics>& runs) {
   return out;
 }
 
-nlohmann::json summaryToJson(const Scenario& scenario, const std::vector<RunMetrics>& runs,
-                             const std::string& first_solution, double coverage_target,
-                             bool interrupted) {
+std::string fig7Csv(const pipeline::Evaluation& e) {
+  std::string out = "partial_solutions,coverage_mean,coverage_std\n";
+  char buf[96];
+  for (std::size_t i = 0; i < e.fig7.k.size(); ++i) {
+    std::snprintf(buf, sizeof(buf), "%d,%.6f,%.6f\n", e.fig7.k[i], e.fig7.mean[i], e.fig7.std[i]);
+    out += buf;
+  }
+  return out;
+}
+
+std::string fig8Csv(const pipeline::Evaluation& e) {
+  std::string out = "runtime_s,coverage\n";
+  char buf[64];
+  for (const auto& [t, c] : e.fig8) {
+    std::snprintf(buf, sizeof(buf), "%.6f,%.6f\n", t, c);
+    out += buf;
+  }
+  return out;
+}
+
+nlohmann::json summaryToJson(const Scenario& scenario, const pipeline::Evaluation& e,
+                             const std::string& first_solution) {
   nlohmann::json doc;
   doc["format"] = "placecover-evaluation";
   doc["version"] = 1;
@@ -54,47 +56,18 @@ nlohmann::json summaryToJson(const Scenario& scenario, const std::vector<RunMetr
   doc["config"] = configToJson(scenario);
   doc["placecover_version"] = kVersion;
   doc["inputs"] = inputsToJson(scenario, false);
-  doc["coverage_target"] = coverage_target;
-  doc["runs"] = runs.size();
-  doc["interrupted"] = interrupted;
+  doc["coverage_target"] = e.coverage_target;
+  doc["runs"] = e.runs.size();
+  doc["interrupted"] = e.interrupted;
   nlohmann::json seeds = nlohmann::json::array();
-  for (const auto& r : runs) seeds.push_back(r.seed);
+  for (const auto& r : e.runs) seeds.push_back(r.seed);
   doc["seeds"] = seeds;
   nlohmann::json metrics;
-  for (const auto& [name, field] : fieldsOf(runs)) {
-    std::vector<double> v;
-    v.reserve(runs.size());
-    for (const auto& r : runs) v.push_back(r.*field);
-    const MeanStd ms = meanStd(v);
-    metrics[name] = {{"mean", ms.mean}, {"std", ms.std}};
-  }
+  for (const auto& [name, ms] : e.metrics) metrics[name] = {{"mean", ms.mean}, {"std", ms.std}};
   doc["metrics"] = metrics;
-  std::size_t kmax = 0;
-  for (const auto& r : runs) kmax = std::max(kmax, r.coverage_after.size());
-  nlohmann::json ks = nlohmann::json::array();
-  nlohmann::json means = nlohmann::json::array();
-  nlohmann::json stds = nlohmann::json::array();
-  for (std::size_t k = 0; k < kmax; ++k) {
-    std::vector<double> v;
-    for (const auto& r : runs) {
-      if (r.coverage_after.empty()) {
-        v.push_back(0.0);
-      } else {
-        v.push_back(r.coverage_after[std::min(k, r.coverage_after.size() - 1)]);
-      }
-    }
-    const MeanStd ms = meanStd(v);
-    ks.push_back(k + 1);
-    means.push_back(ms.mean);
-    stds.push_back(ms.std);
-  }
-  doc["fig7"] = {{"k", ks}, {"mean", means}, {"std", stds}};
+  doc["fig7"] = {{"k", e.fig7.k}, {"mean", e.fig7.mean}, {"std", e.fig7.std}};
   nlohmann::json points = nlohmann::json::array();
-  for (const auto& r : runs) {
-    for (std::size_t k = 0; k < r.coverage_after.size(); ++k) {
-      points.push_back({r.elapsed_after[k], r.coverage_after[k]});
-    }
-  }
+  for (const auto& [t, c] : e.fig8) points.push_back({t, c});
   doc["fig8"] = {{"points", points}};
   doc["solution"] = first_solution;
   return doc;

@@ -1,6 +1,11 @@
 #include "placecover/pipeline/evaluation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "placecover/core/error.hpp"
+#include "placecover/pipeline/registry.hpp"
 
 namespace placecover::pipeline {
 
@@ -89,6 +94,89 @@ MeanStd meanStd(const std::vector<double>& v) {
     r.std = std::sqrt(ss / static_cast<double>(v.size() - 1));
   }
   return r;
+}
+
+void addBound(RunMetrics& m, const BoundResult& b) {
+  m.has_bound = true;
+  m.bound_placements = static_cast<double>(b.full.cover.chosen.size());
+  m.bound_lower = b.full.cover.lower_bound;
+  m.bound_at_coverage = m.bound_placements;
+  if (b.partial) {
+    m.bound_at_coverage = b.partial->feasible ? static_cast<double>(b.partial->cover.chosen.size())
+                                              : std::numeric_limits<double>::quiet_NaN();
+  }
+  m.bound_gap = m.partial_solutions - m.bound_lower;
+  m.bound_coverable_points = static_cast<double>(b.coverable_points);
+}
+
+Evaluation summarize(std::vector<RunMetrics> runs, double coverage_target, bool interrupted) {
+  Evaluation e;
+  e.runs = std::move(runs);
+  e.interrupted = interrupted;
+  e.coverage_target = coverage_target;
+  for (const auto& [name, field] : fieldsOf(e.runs)) {
+    std::vector<double> v;
+    v.reserve(e.runs.size());
+    for (const auto& r : e.runs) v.push_back(r.*field);
+    e.metrics.emplace_back(name, meanStd(v));
+  }
+  std::size_t kmax = 0;
+  for (const auto& r : e.runs) kmax = std::max(kmax, r.coverage_after.size());
+  for (std::size_t k = 0; k < kmax; ++k) {
+    std::vector<double> v;
+    for (const auto& r : e.runs) {
+      v.push_back(r.coverage_after.empty()
+                      ? 0.0
+                      : r.coverage_after[std::min(k, r.coverage_after.size() - 1)]);
+    }
+    const MeanStd ms = meanStd(v);
+    e.fig7.k.push_back(static_cast<int>(k + 1));
+    e.fig7.mean.push_back(ms.mean);
+    e.fig7.std.push_back(ms.std);
+  }
+  for (const auto& r : e.runs) {
+    for (std::size_t k = 0; k < r.coverage_after.size(); ++k) {
+      e.fig8.emplace_back(r.elapsed_after[k], r.coverage_after[k]);
+    }
+  }
+  return e;
+}
+
+Evaluation evaluate(const PreparedProblem& prepared, const Problem& problem,
+                    const PlannerConfig& config, const EvaluateSettings& settings,
+                    const EvaluateCallbacks& callbacks) {
+  if (settings.runs < 1) {
+    throw InvalidArgument("evaluate: expected runs >= 1, got " + std::to_string(settings.runs));
+  }
+  if (!(settings.coverage_target > 0.0 && settings.coverage_target <= 1.0)) {
+    throw InvalidArgument("evaluate: expected a coverage target in (0, 1], got " +
+                          std::to_string(settings.coverage_target));
+  }
+  validateConfig(config);
+  const coverage::CoveragePlanners planners = makePlanners(config);
+  const auto stopped = [&] { return callbacks.should_stop && callbacks.should_stop(); };
+  placement::CombinedProgress progress;
+  progress.should_stop = callbacks.should_stop;
+  std::vector<RunMetrics> runs;
+  for (int i = 0; i < settings.runs; ++i) {
+    PlannerConfig c = config;
+    c.seed = settings.first_seed + static_cast<std::uint64_t>(i);
+    const PreparedProblem p = reseed(prepared, problem, c);
+    placement::Solution sol = plan(p, c, planners, progress);
+    if (stopped()) sol.interrupted = true;
+    if (sol.interrupted) {  // an unfinished run is no sample of the statistics
+      if (callbacks.on_run) callbacks.on_run({i, p, c, sol, nullptr});
+      break;
+    }
+    runs.push_back(runMetrics(sol, c.seed, settings.coverage_target));
+    if (settings.bound) {
+      BoundSettings bs;
+      bs.coverage = settings.coverage_target;
+      addBound(runs.back(), computeBound(p, c, bs));
+    }
+    if (callbacks.on_run) callbacks.on_run({i, p, c, sol, &runs.back()});
+  }
+  return summarize(std::move(runs), settings.coverage_target, stopped());
 }
 
 }  // namespace placecover::pipeline

@@ -1,11 +1,19 @@
 #include "placecover/pipeline/problem.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
 #include "placecover/core/error.hpp"
+#include "placecover/core/hash.hpp"
 #include "placecover/core/rng.hpp"
+#include "placecover/core/timer.hpp"
 #include "placecover/geometry/surface_sampling.hpp"
 #include "placecover/pipeline/registry.hpp"
 #include "placecover/placement/candidates.hpp"
 #include "placecover/placement/verified_planner.hpp"
+#include "placecover/reachability/map_cache.hpp"
+#include "placecover/reachability/map_file.hpp"
 
 namespace placecover::pipeline {
 
@@ -17,24 +25,10 @@ placement::CombinedSettings combinedSettings(const PlannerConfig& c) {
   placement::CombinedSettings cs;
   cs.task = c.task;
   cs.relation.lambda = c.algorithm.lambda;
-  cs.relation.use_orientation = c.algorithm.relation == "map_oriented";
   cs.seed = c.seed;
   cs.max_placements = c.algorithm.max_placements;
   cs.coverage_target = c.algorithm.coverage_target;
   return cs;
-}
-
-placement::VerifiedPlanSettings verifiedSettings(const AlgorithmConfig& al) {
-  placement::VerifiedPlanSettings vs;
-  vs.selector = al.selector == "ilp"      ? placement::SelectorKind::kIlp
-                : al.selector == "greedy" ? placement::SelectorKind::kGreedy
-                                          : placement::SelectorKind::kLazy;
-  vs.improve = al.improve == "ilp" ? placement::ImproveKind::kIlp : placement::ImproveKind::kNone;
-  vs.verify.reach_dilation = al.reach_dilation;
-  vs.verify.ik.max_attempts = al.verify_ik_attempts;
-  vs.prune_redundant = al.prune_redundant;
-  vs.ilp_time_limit_s = al.ilp_time_limit;
-  return vs;
 }
 
 collision::PaddingSettings paddingOf(const coverage::TaskSettings& task) {
@@ -50,31 +44,217 @@ bool sameWorldTask(const coverage::TaskSettings& a, const coverage::TaskSettings
          a.clearance_exempt_links == b.clearance_exempt_links;
 }
 
-PreparedProblem prepareWorld(std::shared_ptr<const robot::RobotModel> robot,
-                             std::vector<collision::EnvironmentMesh> environment,
-                             const std::vector<Eigen::Isometry3d>& poses,
-                             const coverage::TaskSettings& task) {
+const char* toString(MapOrigin origin) {
+  switch (origin) {
+    case MapOrigin::kGiven:
+      return "given";
+    case MapOrigin::kCached:
+      return "cached";
+    case MapOrigin::kBuilt:
+      return "built";
+  }
+  return "?";
+}
+
+namespace {
+void hashVec(Hasher& h, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) h.value(v[i]);
+}
+
+std::uint64_t environmentHash(const std::vector<collision::EnvironmentMesh>& environment) {
+  Hasher h;
+  for (const auto& e : environment) {
+    for (const auto& v : e.mesh.vertices) hashVec(h, v);
+    for (const auto& t : e.mesh.triangles) h.bytes(t.data(), sizeof(int) * 3);
+  }
+  for (const auto& e : environment) {
+    if (e.clearance) h.value(*e.clearance);
+  }
+  return h.digest();
+}
+
+std::string fmtNum(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+reachability::BuildSettings buildSettingsOf(const MapConfig& map) {
+  reachability::BuildSettings bs;
+  bs.resolution = map.resolution;
+  bs.samples = map.samples;
+  bs.num_directions = map.directions;
+  bs.seed = map.seed;
+  return bs;
+}
+
+[[noreturn]] void failMap(const std::string& file, const std::string& what) {
+  if (file.empty()) throw InvalidArgument("map: " + what);
+  throw ParseError(file, what);
+}
+}  // namespace
+
+PreparedWorld prepareWorld(std::shared_ptr<const robot::RobotModel> robot,
+                           std::vector<collision::EnvironmentMesh> environment,
+                           const coverage::TaskSettings& task) {
   if (!robot) throw InvalidArgument("prepareWorld: expected a robot, got none");
-  PreparedProblem p;
-  p.robot = std::move(robot);
+  PreparedWorld w;
+  w.robot = std::move(robot);
+  w.environment_hash = environmentHash(environment);
+  w.task = task;
   collision::CollisionSettings cs;
   cs.padding = paddingOf(task);
-  p.collision = std::make_shared<const collision::CollisionModel>(p.robot, std::move(environment),
+  w.collision = std::make_shared<const collision::CollisionModel>(w.robot, std::move(environment),
                                                                   std::move(cs));
-  p.validator = std::make_shared<const constraints::StateValidator>(p.robot, p.collision);
-  p.candidates_total = poses.size();
-  p.G = placement::filterByTransport(*p.validator, poses);
+  w.validator = std::make_shared<const constraints::StateValidator>(w.robot, w.collision);
+  return w;
+}
+
+void checkMap(const reachability::ReachabilityMap& map, const collision::CollisionModel& collision,
+              const MapConfig& wanted, const std::set<std::string>& given_keys,
+              const std::string& file, const std::string& source) {
+  const reachability::MapMetadata& meta = map.metadata();
+  const robot::RobotModel& robot = collision.robot();
+  if (meta.robot_hash != robot.hash()) {
+    failMap(file, "reachability map was built for robot '" + meta.robot_name +
+                      "' with other kinematics or geometry than '" + robot.name() + "'");
+  }
+  const auto given = [&](const char* key) {
+    return given_keys.count(std::string("reachability.") + key) > 0;
+  };
+  const auto differs = [&](const std::string& key, const std::string& built,
+                           const std::string& value) {
+    failMap(file, "reachability map was built with " + key + " " + built + ", but " +
+                      (source.empty() ? std::string("the config") : source) +
+                      " sets reachability." + key + ": " + value +
+                      " (rebuild the map or drop the key)");
+  };
+  const double res = map.grid().resolution;
+  if (given("resolution") &&
+      std::abs(res - wanted.resolution) > 1e-9 * std::max(1.0, wanted.resolution)) {
+    differs("resolution", fmtNum(res), fmtNum(wanted.resolution));
+  }
+  if (given("directions") &&
+      map.directions().size() != wanted.directions) {
+    differs("directions", std::to_string(map.directions().size()),
+            std::to_string(wanted.directions));
+  }
+  if (given("samples") && meta.samples != wanted.samples) {
+    differs("samples", std::to_string(meta.samples), std::to_string(wanted.samples));
+  }
+  if (given("seed") && meta.seed != wanted.seed) {
+    differs("seed", std::to_string(meta.seed), std::to_string(wanted.seed));
+  }
+  reachability::BuildSettings bs;
+  bs.resolution = res;
+  bs.num_directions = map.directions().size();
+  bs.manipulability = meta.manipulability;
+  if (reachability::mapHash(collision, bs) != meta.map_hash) {
+    failMap(file, "reachability map was built for robot '" + robot.name() +
+                      "' with other allowed self-collision pairs (robot config 'acm') or by "
+                      "another map version: rebuild it");
+  }
+}
+
+void attachMap(PreparedWorld& w, const Problem& problem, const MapConfig& map,
+               const StatusCallback& status) {
+  Stopwatch map_time;
+  w.map_config = map;
+  if (problem.map || !problem.map_file.empty()) {
+    std::shared_ptr<const reachability::ReachabilityMap> given = problem.map;
+    w.map_file = problem.map_file.string();
+    if (!given) {
+      if (status) status("loading reachability map " + w.map_file);
+      given = std::make_shared<const reachability::ReachabilityMap>(
+          reachability::loadMap(problem.map_file));
+    }
+    checkMap(*given, *w.collision, map, problem.given_keys, w.map_file, problem.source);
+    w.map = std::move(given);
+    w.map_origin = MapOrigin::kGiven;
+  } else {
+    const reachability::BuildSettings bs = buildSettingsOf(map);
+    const auto file = reachability::cacheFile(*w.collision, bs);
+    if (status) status("reachability map: " + file.string());
+    auto cached = reachability::loadOrBuildMap(*w.collision, bs);
+    w.map = cached.map;
+    w.map_origin = cached.from_cache ? MapOrigin::kCached : MapOrigin::kBuilt;
+    w.map_file = cached.file.string();
+  }
+  w.map_seconds = map_time.seconds();
+}
+
+PreparedQuery prepareQuery(const PreparedWorld& world, const std::vector<Eigen::Isometry3d>& poses,
+                           std::shared_ptr<const coverage::TargetPoints> targets,
+                           std::uint64_t seed, const std::string& source) {
+  if (!world.validator) throw InvalidArgument("prepareQuery: expected a prepared world");
+  PreparedQuery q;
+  q.candidates_total = poses.size();
+  q.G = placement::filterByTransport(*world.validator, poses);
+  if (q.G.empty()) {
+    const std::string what =
+        " is valid with the robot in its transport configuration "
+        "(collision or instability)";
+    const std::string n = std::to_string(poses.size());
+    if (source.empty())
+      throw InvalidArgument("prepare: none of the " + n + " candidate poses" + what);
+    throw ParseError(source, "none of the " + n + " placements" + what);
+  }
+  q.targets = std::move(targets);
+  q.seed = seed;
+  return q;
+}
+
+std::vector<Eigen::Isometry3d> candidatePoses(const Problem& problem) {
+  std::vector<Eigen::Isometry3d> poses = problem.poses;
+  const auto grid = placement::gridPoses(problem.regions);
+  poses.insert(poses.end(), grid.begin(), grid.end());
+  return poses;
+}
+
+std::shared_ptr<const coverage::TargetPoints> targetsOf(const Problem& problem,
+                                                        const PlannerConfig& config) {
+  if (problem.targets) {
+    if (problem.targets->size() == 0) {
+      throw InvalidArgument("prepare: expected target points, got none");
+    }
+    return problem.targets;
+  }
+  if (problem.target_surface.empty()) {
+    throw InvalidArgument("prepare: expected target points or a target surface, got none");
+  }
+  return sampleTargets(problem.target_surface, config.algorithm.target_points, config.seed);
+}
+
+PreparedProblem prepare(const Problem& problem, const PlannerConfig& config,
+                        const PrepareOptions& options) {
+  Stopwatch total;
+  const PreparedProblem* prev = options.previous;
+  if (prev && prev->validator && prev->map && sameWorldTask(prev->task, config.task) &&
+      (problem.map || !problem.map_file.empty() ||
+       (prev->map_config.resolution == config.map.resolution &&
+        prev->map_config.samples == config.map.samples &&
+        prev->map_config.directions == config.map.directions &&
+        prev->map_config.seed == config.map.seed))) {
+    PreparedProblem p = reseed(*prev, problem, config);
+    p.map_seconds = 0.0;
+    p.prepare_seconds = total.seconds();
+    return p;
+  }
+  PreparedProblem p;
+  static_cast<PreparedWorld&>(p) = prepareWorld(problem.robot, problem.environment, config.task);
+  static_cast<PreparedQuery&>(p) =
+      prepareQuery(p, candidatePoses(problem), nullptr, config.seed, problem.source);
+  p.targets = targetsOf(problem, config);
+  attachMap(p, problem, config.map, options.status);
+  p.prepare_seconds = total.seconds();
   return p;
 }
 
-PreparedProblem prepare(const Problem& problem, const coverage::TaskSettings& task) {
-  if (!problem.targets || problem.targets->size() == 0) {
-    throw InvalidArgument("prepare: expected target points, got none");
-  }
-  if (!problem.map) throw InvalidArgument("prepare: expected a reachability map, got none");
-  PreparedProblem p = prepareWorld(problem.robot, problem.environment, problem.poses, task);
-  p.targets = problem.targets;
-  p.map = problem.map;
+PreparedProblem reseed(const PreparedProblem& prepared, const Problem& problem,
+                       const PlannerConfig& config) {
+  PreparedProblem p = prepared;
+  p.seed = config.seed;
+  p.targets = targetsOf(problem, config);
   return p;
 }
 
@@ -88,16 +268,11 @@ std::shared_ptr<const coverage::TargetPoints> sampleTargets(const geometry::Tria
   return std::make_shared<const coverage::TargetPoints>(samples.points, samples.normals);
 }
 
-std::shared_ptr<const reachability::ReachabilityMap> buildMap(
+std::shared_ptr<const reachability::ReachabilityMap> buildMapOf(
     const collision::CollisionModel& collision, const MapConfig& map,
     const reachability::BuildProgress& progress) {
-  reachability::BuildSettings bs;
-  bs.resolution = map.resolution;
-  bs.samples = map.samples;
-  bs.num_directions = map.directions;
-  bs.seed = map.seed;
   return std::make_shared<const reachability::ReachabilityMap>(
-      reachability::buildMap(collision, bs, progress));
+      reachability::buildMap(collision, buildSettingsOf(map), progress));
 }
 
 placement::Solution plan(const PreparedProblem& p, const PlannerConfig& config,
@@ -123,15 +298,7 @@ placement::Solution plan(const PreparedProblem& p, const PlannerConfig& config,
   problem.targets = p.targets.get();
   problem.G = p.G;
   problem.map = p.map.get();
-  const placement::CombinedSettings cs = combinedSettings(config);
-  const AlgorithmConfig& al = config.algorithm;
-  if (al.relation != "verified") {
-    placement::Solution sol = placement::planCombined(
-        problem, cs, planners, placement::GreedyPlacementSelector(), progress);
-    sol.selection.relation = al.relation;
-    return sol;
-  }
-  return placement::planVerified(problem, cs, verifiedSettings(al), planners, progress);
+  return makeRelation(config)->plan(problem, config, planners, progress);
 }
 
 }  // namespace placecover::pipeline

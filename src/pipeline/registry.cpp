@@ -12,12 +12,19 @@ namespace placecover::pipeline {
 #define PLACECOVER_EDGES(name, factory, description) EdgePieces factory(const PlannerConfig&);
 #define PLACECOVER_TOUR(name, factory, description) \
   std::shared_ptr<const coverage::TourSolver> factory(const PlannerConfig&);
-#define PLACECOVER_CHOICE(kind, name, description)
+#define PLACECOVER_RELATION(name, factory, description) \
+  std::shared_ptr<const RelationStrategy> factory(const PlannerConfig&);
+#define PLACECOVER_SELECTOR(name, factory, description) \
+  placement::SelectorKind factory(const PlannerConfig&);
+#define PLACECOVER_IMPROVE(name, factory, description) \
+  placement::ImproveKind factory(const PlannerConfig&);
 #include "strategies.def"
 #undef PLACECOVER_GUARDS
 #undef PLACECOVER_EDGES
 #undef PLACECOVER_TOUR
-#undef PLACECOVER_CHOICE
+#undef PLACECOVER_RELATION
+#undef PLACECOVER_SELECTOR
+#undef PLACECOVER_IMPROVE
 
 const std::vector<StrategyInfo>& strategies() {
   static const std::vector<StrategyInfo> kAll = [] {
@@ -27,12 +34,19 @@ const std::vector<StrategyInfo>& strategies() {
   {"edges", name, description, nullptr, &(factory)},
 #define PLACECOVER_TOUR(name, factory, description) \
   {"tour", name, description, nullptr, nullptr, &(factory)},
-#define PLACECOVER_CHOICE(kind, name, description) {kind, name, description},
+#define PLACECOVER_RELATION(name, factory, description) \
+  {"relation", name, description, nullptr, nullptr, nullptr, &(factory)},
+#define PLACECOVER_SELECTOR(name, factory, description) \
+  {"selector", name, description, nullptr, nullptr, nullptr, nullptr, &(factory)},
+#define PLACECOVER_IMPROVE(name, factory, description) \
+  {"improve", name, description, nullptr, nullptr, nullptr, nullptr, nullptr, &(factory)},
 #include "strategies.def"
 #undef PLACECOVER_GUARDS
 #undef PLACECOVER_EDGES
 #undef PLACECOVER_TOUR
-#undef PLACECOVER_CHOICE
+#undef PLACECOVER_RELATION
+#undef PLACECOVER_SELECTOR
+#undef PLACECOVER_IMPROVE
     };
     const std::vector<std::string_view> order = {"guards",   "edges",    "tour",
                                                  "relation", "selector", "improve"};
@@ -73,6 +87,22 @@ coverage::CoveragePlanners makePlanners(const PlannerConfig& config) {
   planners.tour = findStrategy("tour", al.tour).tour(config);
   planners.prune_guards = al.prune_guards;
   return planners;
+}
+
+std::shared_ptr<const RelationStrategy> makeRelation(const PlannerConfig& config) {
+  return findStrategy("relation", config.algorithm.relation).relation(config);
+}
+
+placement::VerifiedPlanSettings verifiedPlanSettings(const PlannerConfig& config) {
+  const AlgorithmConfig& al = config.algorithm;
+  placement::VerifiedPlanSettings vs;
+  vs.selector = findStrategy("selector", al.selector).selector(config);
+  vs.improve = findStrategy("improve", al.improve).improve(config);
+  vs.verify.reach_dilation = al.reach_dilation;
+  vs.verify.ik.max_attempts = al.verify_ik_attempts;
+  vs.prune_redundant = al.prune_redundant;
+  vs.ilp_time_limit_s = al.ilp_time_limit;
+  return vs;
 }
 
 }  // namespace placecover::pipeline

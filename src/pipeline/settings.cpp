@@ -30,6 +30,11 @@ constexpr SettingInfo flag(std::string_view section, std::string_view key, std::
 constexpr SettingInfo names(std::string_view section, std::string_view key, std::string_view doc) {
   return {section, key, "", doc, -kInf, kInf, false, false, "", false};
 }
+// A row the verified relation depends on (SettingInfo::verification).
+constexpr SettingInfo verification(SettingInfo row) {
+  row.verification = true;
+  return row;
+}
 constexpr SettingInfo name(std::string_view key, std::string_view doc, std::string_view choices) {
   return {"algorithm", key, "", doc, -kInf, kInf, false, false, choices, false};
 }
@@ -76,10 +81,10 @@ const SettingInfo kRows[] = {
     num("algorithm", "max_placements", "", "stop after this many placements (0: no limit)", 0,
         kInf),
     num("algorithm", "coverage_target", "", "stop at this fraction of the points", 0, 1, true),
-    num("algorithm", "reach_dilation", "", "voxels added to the map's reach bound (verified)", 0,
-        8),
-    num("algorithm", "verify_ik_attempts", "", "IK attempts per verified pose x point pair", 1,
-        1000),
+    verification(num("algorithm", "reach_dilation", "",
+                     "voxels added to the map's reach bound (verified)", 0, 8)),
+    verification(num("algorithm", "verify_ik_attempts", "",
+                     "IK attempts per verified pose x point pair", 1, 1000)),
     flag("algorithm", "prune_redundant", "drop partial solutions the others make redundant"),
     num("algorithm", "ilp_time_limit", "s", "CBC time limit of the set-cover step", 0, kInf, true),
     limited("reachability", "resolution", "m", "voxel edge of a built map", limits::kMinResolution,
@@ -150,6 +155,11 @@ std::vector<Setting> settingsOf(PlannerConfig& c) {
   out.reserve(std::size(kRows));
   for (std::size_t i = 0; i < std::size(kRows); ++i) out.push_back({&kRows[i], refs[i]});
   return out;
+}
+
+bool affectsRelation(const SettingInfo& info) {
+  return info.section.empty() || info.section == "task" || info.section == "reachability" ||
+         info.verification;
 }
 
 std::vector<std::string> allowedNames(const SettingInfo& info) {

@@ -4,16 +4,15 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <random>
 #include <set>
 
 #include "placecover/core/error.hpp"
-#include "placecover/coverage/tour_solver.hpp"
 #include "placecover/io/config_json.hpp"
 #include "placecover/io/scenario_run.hpp"
 #include "placecover/pipeline/problem.hpp"
 #include "placecover/pipeline/registry.hpp"
 #include "placecover/pipeline/settings.hpp"
+#include "placecover/placement/verified_planner.hpp"
 
 namespace placecover::pipeline {
 namespace {
@@ -27,7 +26,7 @@ void useTestCache() {
   ::setenv("PLACECOVER_CACHE_DIR", cache.c_str(), 0);
 }
 
-TEST(Registry, ListsEveryKindWithAFactoryForEachPlannerPiece) {
+TEST(Registry, ListsEveryKindWithAFactoryForEachStrategy) {
   EXPECT_EQ(strategyNames("guards"), (std::vector<std::string>{"random"}));
   EXPECT_EQ(strategyNames("edges"), (std::vector<std::string>{"birrt_eager", "birrt_lazy"}));
   EXPECT_EQ(strategyNames("tour"), (std::vector<std::string>{"mst", "exact_2opt", "mst_2opt"}));
@@ -37,6 +36,9 @@ TEST(Registry, ListsEveryKindWithAFactoryForEachPlannerPiece) {
     EXPECT_EQ(s.guards != nullptr, s.kind == "guards") << s.name;
     EXPECT_EQ(s.edges != nullptr, s.kind == "edges") << s.name;
     EXPECT_EQ(s.tour != nullptr, s.kind == "tour") << s.name;
+    EXPECT_EQ(s.relation != nullptr, s.kind == "relation") << s.name;
+    EXPECT_EQ(s.selector != nullptr, s.kind == "selector") << s.name;
+    EXPECT_EQ(s.improve != nullptr, s.kind == "improve") << s.name;
   }
 }
 
@@ -58,30 +60,6 @@ TEST(Registry, MakesThePiecesTheConfigNames) {
   }
   c.algorithm.tour = "nope";
   EXPECT_THROW(makePlanners(c), InvalidArgument);
-}
-
-// The registered example strategy: never worse than the MST walk it starts from.
-TEST(Registry, Mst2optIsNeverWorseThanTheMstWalk) {
-  std::mt19937 gen(7);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  PlannerConfig c;
-  c.algorithm.tour = "mst_2opt";
-  const auto tour = makePlanners(c).tour;
-  for (int trial = 0; trial < 50; ++trial) {
-    const int n = 3 + trial % 9;
-    std::vector<Eigen::Vector2d> p(n);
-    for (auto& x : p) x = {u(gen), u(gen)};
-    Eigen::MatrixXd cost(n, n);
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) cost(i, j) = (p[i] - p[j]).norm();
-    }
-    const auto order = tour->solve(cost, 0);
-    ASSERT_EQ(order.size(), static_cast<std::size_t>(n));
-    EXPECT_EQ(order.front(), 0);
-    EXPECT_EQ(std::set<int>(order.begin(), order.end()).size(), static_cast<std::size_t>(n));
-    const auto mst = coverage::MstTourSolver().solve(cost, 0);
-    EXPECT_LE(coverage::tourCost(cost, order), coverage::tourCost(cost, mst) + 1e-12);
-  }
 }
 
 TEST(Settings, PathsAreUniqueAndDefaultsPassTheirOwnChecks) {
@@ -178,9 +156,9 @@ TEST(Plan, ProblemFromPlainDataPlansWhatTheScenarioPlans) {
   useTestCache();
   for (const std::string mode : {"paper", "best"}) {
     io::Scenario scenario = io::loadScenario(smallScenario());
-    io::applyMode(scenario, mode);
+    io::overrideMode(scenario, mode);
     const io::PreparedScenario prepared = io::prepareScenario(scenario, 5);
-    const placement::Solution via_io = io::runPlanner(prepared, io::paperPlanners(scenario));
+    const placement::Solution via_io = plan(prepared, prepared.config);
 
     geometry::TriangleMesh surface;
     for (const auto& t : scenario.targets) surface.append(t.mesh);
@@ -196,7 +174,7 @@ TEST(Plan, ProblemFromPlainDataPlansWhatTheScenarioPlans) {
     config.seed = 5;
     int reported = 0;
     placement::CombinedProgress progress = [&](const placement::Solution&) { ++reported; };
-    const placement::Solution direct = plan(prepare(problem, config.task), config, progress);
+    const placement::Solution direct = plan(prepare(problem, config), config, progress);
 
     EXPECT_EQ(direct.partials.size(), via_io.partials.size()) << mode;
     EXPECT_EQ(direct.covered, via_io.covered) << mode;
@@ -214,7 +192,70 @@ TEST(Plan, RejectsABadConfigAndAnIncompleteProblem) {
   EXPECT_THROW(plan(prepared, config), InvalidArgument);
   Problem empty;
   empty.robot = prepared.scenario.robot;
-  EXPECT_THROW(prepare(empty, config.task), InvalidArgument);
+  empty.poses = prepared.G;
+  EXPECT_THROW(prepare(empty, config), InvalidArgument);
+}
+
+// Every kind is built by a registry factory: a name that is not registered is an error in
+// validation, in makeRelation and in the verified planner's settings, never a default.
+TEST(Registry, UnregisteredNamesOfEveryKindAreErrors) {
+  for (const char* kind : {"guards", "edges", "tour", "relation", "selector", "improve"}) {
+    EXPECT_FALSE(strategyNames(kind).empty()) << kind;
+    EXPECT_THROW(findStrategy(kind, "nope"), InvalidArgument) << kind;
+  }
+  PlannerConfig c;
+  c.algorithm.selector = "nope";
+  EXPECT_THROW(verifiedPlanSettings(c), InvalidArgument);
+  EXPECT_THROW(validateConfig(c), InvalidArgument);
+  c = PlannerConfig{};
+  c.algorithm.improve = "nope";
+  EXPECT_THROW(verifiedPlanSettings(c), InvalidArgument);
+  c = PlannerConfig{};
+  c.algorithm.relation = "nope";
+  EXPECT_THROW(makeRelation(c), InvalidArgument);
+}
+
+// Each registered selector and improve step names its own kind (the solution reports the name
+// it ran with), so none runs as another.
+TEST(Registry, SelectorAndImproveFactoriesNameWhatTheyBuild) {
+  PlannerConfig c;
+  for (const std::string& name : strategyNames("selector")) {
+    c.algorithm.selector = name;
+    EXPECT_EQ(placement::toString(verifiedPlanSettings(c).selector), name);
+  }
+  for (const std::string& name : strategyNames("improve")) {
+    c.algorithm.improve = name;
+    EXPECT_EQ(placement::toString(verifiedPlanSettings(c).improve), name);
+  }
+  for (const std::string& name : strategyNames("relation")) {
+    c.algorithm.relation = name;
+    EXPECT_NE(makeRelation(c), nullptr) << name;
+  }
+}
+
+// A map the user gives is checked in pipeline::prepare (the CLI's and Python's one path): it
+// must match the robot, its allowed-collision pairs, the map version and every reachability
+// setting given explicitly.
+TEST(Prepare, ChecksAGivenMapAgainstTheGivenReachabilitySettings) {
+  useTestCache();
+  const io::PreparedScenario prepared = io::prepareScenario(io::loadScenario(smallScenario()), 1);
+  Problem problem = prepared.problem;
+  problem.map = prepared.map;
+  problem.map_file = "given.pcrm";
+  problem.given_keys = {"reachability.samples"};
+  EXPECT_EQ(prepare(problem, prepared.config).map_origin, MapOrigin::kGiven);
+  PlannerConfig other = prepared.config;
+  other.map.samples += 1;
+  try {
+    prepare(problem, other);
+    FAIL() << "no throw";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("given.pcrm"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("reachability.samples"), std::string::npos) << e.what();
+  }
+  problem.given_keys.clear();  // not given: the map's own sample count stands
+  EXPECT_NO_THROW(prepare(problem, other));
+  EXPECT_NO_THROW(checkMap(*prepared.map, *prepared.collision, other.map, {}, "", ""));
 }
 
 }  // namespace

@@ -31,8 +31,8 @@ std::string wipingScenario(const std::string& task_extra) {
          "reachability: {resolution: 0.08, samples: 100000, directions: 32}\n";
 }
 
-io::BoundResult bound(const testing::TempDir& dir, const std::string& name,
-                      const std::string& text) {
+pipeline::BoundResult bound(const testing::TempDir& dir, const std::string& name,
+                            const std::string& text) {
   static const bool cache_set = [] {
     const auto cache = std::filesystem::temp_directory_path() / "placecover-test-cache";
     ::setenv("PLACECOVER_CACHE_DIR", cache.c_str(), 0);
@@ -40,25 +40,26 @@ io::BoundResult bound(const testing::TempDir& dir, const std::string& name,
   }();
   (void)cache_set;
   const io::PreparedScenario p = io::prepareScenario(io::loadScenario(dir.write(name, text)), 3);
-  io::BoundSettings bs;
+  pipeline::BoundSettings bs;
   bs.use_cache = false;
-  return io::computeBound(p, bs);
+  return pipeline::computeBound(p, p.config, bs);
 }
 
 TEST(Clearance, TheEndEffectorIsExemptSoAWipingHandCoversTheTable) {
   testing::TempDir dir;
-  const io::BoundResult exempt = bound(dir, "exempt.yaml", wipingScenario(""));
+  const pipeline::BoundResult exempt = bound(dir, "exempt.yaml", wipingScenario(""));
   EXPECT_EQ(exempt.coverable_points, exempt.target_points);
   EXPECT_EQ(exempt.target_points, 40U);
   // Padding the hand too makes every wiping configuration invalid.
-  const io::BoundResult padded =
+  const pipeline::BoundResult padded =
       bound(dir, "padded.yaml", wipingScenario(", clearance_exempt_links: []"));
   EXPECT_EQ(padded.coverable_points, 0U);
   // So does a tool clearance larger than the hand's 2.1 cm.
-  const io::BoundResult tool = bound(dir, "tool.yaml", wipingScenario(", tool_clearance: 0.025"));
+  const pipeline::BoundResult tool =
+      bound(dir, "tool.yaml", wipingScenario(", tool_clearance: 0.025"));
   EXPECT_EQ(tool.coverable_points, 0U);
   // Exempting the hand by name is the default set minus the wrist sphere: still coverable.
-  const io::BoundResult named =
+  const pipeline::BoundResult named =
       bound(dir, "named.yaml", wipingScenario(", clearance_exempt_links: [hand_r, tcp_r]"));
   EXPECT_EQ(named.coverable_points, named.target_points);
 }
@@ -68,7 +69,7 @@ TEST(Clearance, AnEnvironmentItemsOwnClearanceReplacesTheTasks) {
   std::string text = wipingScenario(", clearance_exempt_links: []");
   const std::string table = "xyz: [0, 0, 0.4]}";
   text.replace(text.find(table), table.size(), "xyz: [0, 0, 0.4], clearance: 0.005}");
-  const io::BoundResult b = bound(dir, "item.yaml", text);
+  const pipeline::BoundResult b = bound(dir, "item.yaml", text);
   EXPECT_EQ(b.coverable_points, b.target_points);
 }
 

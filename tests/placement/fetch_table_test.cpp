@@ -67,7 +67,7 @@ TEST_F(FetchTable, WipesTheWholeTableTopAndPassesAnIndependentRecheck) {
   io::Scenario scenario = io::loadScenario(scenario_file_);
   const std::uint64_t seed = scenario.seed;
   const io::PreparedScenario p = io::prepareScenario(std::move(scenario), seed);
-  const placement::Solution sol = io::runPlanner(p, io::paperPlanners(p.scenario));
+  const placement::Solution sol = pipeline::plan(p, p.config);
   ASSERT_EQ(p.scenario.algorithm.mode, "best");
   ASSERT_EQ(sol.target_count, p.targets->size());
   EXPECT_EQ(sol.covered.size(), sol.target_count);
@@ -92,7 +92,7 @@ TEST_F(FetchTable, WipesTheWholeTableTopAndPassesAnIndependentRecheck) {
   std::printf("fetch_table: %zu placements, %zu guards, path %.2f m, %.1f s (map %.1f s, %s)\n",
               sol.partials.size(), doc["metrics"]["guards"].template get<std::size_t>(),
               sol.pathLength(), doc["metrics"]["runtime_s"]["total"].template get<double>(),
-              p.map_seconds, p.map_from_cache ? "cached" : "built");
+              p.map_seconds, pipeline::toString(p.map_origin));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "placecover/io/scenario.hpp"
 #include "placecover/io/scenario_run.hpp"
 #include "placecover/io/solution_json.hpp"
+#include "placecover/pipeline/registry.hpp"
 
 namespace placecover::io {
 namespace {
@@ -23,7 +24,7 @@ PreparedScenario prepared(const std::string& mode) {
   }();
   (void)cache_set;
   Scenario scenario = loadScenario(kSmall);
-  applyMode(scenario, mode);
+  overrideMode(scenario, mode);
   return prepareScenario(std::move(scenario), 3);
 }
 
@@ -46,15 +47,15 @@ class Interrupt : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Interrupt, AStopCheckThatNeverFiresChangesNothing) {
   const PreparedScenario p = prepared(GetParam());
-  const auto planners = paperPlanners(p.scenario);
-  const placement::Solution plain = runPlanner(p, planners);
+  const auto planners = pipeline::makePlanners(p.config);
+  const placement::Solution plain = pipeline::plan(p, p.config, planners);
   std::atomic<int> polls{0};
   placement::CombinedProgress progress;
   progress.should_stop = [&polls] {
     ++polls;
     return false;
   };
-  const placement::Solution checked = runPlanner(p, planners, progress);
+  const placement::Solution checked = pipeline::plan(p, p.config, planners, progress);
   EXPECT_GT(polls.load(), 0);
   EXPECT_FALSE(plain.interrupted);
   EXPECT_FALSE(checked.interrupted);
@@ -65,7 +66,8 @@ TEST_P(Interrupt, AStopBeforePlanningKeepsNoPartialSolution) {
   const PreparedScenario p = prepared(GetParam());
   placement::CombinedProgress progress;
   progress.should_stop = [] { return true; };
-  const placement::Solution sol = runPlanner(p, paperPlanners(p.scenario), progress);
+  const placement::Solution sol =
+      pipeline::plan(p, p.config, pipeline::makePlanners(p.config), progress);
   EXPECT_TRUE(sol.interrupted);
   EXPECT_TRUE(sol.partials.empty());
   EXPECT_TRUE(sol.covered.empty());
@@ -74,13 +76,13 @@ TEST_P(Interrupt, AStopBeforePlanningKeepsNoPartialSolution) {
 
 TEST_P(Interrupt, AStopAfterTheFirstPartialSolutionKeepsIt) {
   const PreparedScenario p = prepared(GetParam());
-  const auto planners = paperPlanners(p.scenario);
-  const placement::Solution full = runPlanner(p, planners);
+  const auto planners = pipeline::makePlanners(p.config);
+  const placement::Solution full = pipeline::plan(p, p.config, planners);
   ASSERT_GE(full.partials.size(), 2U) << "the scenario needs two placements for this test";
   std::atomic<bool> stop{false};
   placement::CombinedProgress progress = [&stop](const placement::Solution&) { stop = true; };
   progress.should_stop = [&stop] { return stop.load(); };
-  const placement::Solution sol = runPlanner(p, planners, progress);
+  const placement::Solution sol = pipeline::plan(p, p.config, planners, progress);
   EXPECT_TRUE(sol.interrupted);
   ASSERT_EQ(sol.partials.size(), 1U);
   EXPECT_EQ(sol.partials[0].pose_index, full.partials[0].pose_index);

@@ -34,9 +34,9 @@ TEST(PaperMode, SmallScenarioSolutionsAreTheRecordedOnes) {
   for (std::uint64_t seed = 1; seed <= 2; ++seed) {
     io::Scenario s = io::loadScenario(std::filesystem::path(PLACECOVER_SOURCE_DIR) /
                                       "scenarios/small_humanoid/scenario.yaml");
-    io::applyMode(s, "paper");
+    io::overrideMode(s, "paper");
     const io::PreparedScenario p = io::prepareScenario(std::move(s), seed);
-    const placement::Solution sol = io::runPlanner(p, io::paperPlanners(p.scenario));
+    const placement::Solution sol = pipeline::plan(p, p.config);
     const auto& want = recorded[seed - 1];
     ASSERT_EQ(sol.partials.size(), want.size()) << "seed " << seed;
     for (std::size_t k = 0; k < want.size(); ++k) {

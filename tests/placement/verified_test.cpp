@@ -7,6 +7,7 @@
 #include "../support/temp_dir.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/io/scenario_run.hpp"
+#include "placecover/pipeline/registry.hpp"
 #include "placecover/placement/lazy_greedy.hpp"
 #include "placecover/placement/set_cover.hpp"
 #include "placecover/placement/verified_planner.hpp"
@@ -225,8 +226,8 @@ TEST_F(Verified, RelationDoesNotDependOnTheThreadCountOrTheCallOrder) {
 TEST_F(Verified, IlpNeedsNoMorePlacementsThanTheGreedyAndPlansCoverEverything) {
   const auto& p = *prepared_;
   CombinedProblem problem{p.validator, p.targets.get(), p.G, p.map.get()};
-  const auto cs = io::combinedSettings(p.scenario, p.seed);
-  const auto planners = io::paperPlanners(p.scenario);
+  const auto cs = pipeline::combinedSettings(p.config);
+  const auto planners = pipeline::makePlanners(p.config);
   VerifiedPlanSettings vs;
   vs.improve = ImproveKind::kNone;
   const Solution greedy = planVerified(problem, cs, vs, planners);
@@ -251,10 +252,12 @@ TEST_F(Verified, IlpNeedsNoMorePlacementsThanTheGreedyAndPlansCoverEverything) {
 TEST_F(Verified, SameSeedSameSolutionAtOneAndTwoThreadsInBothModes) {
   for (const std::string mode : {"paper", "best"}) {
     io::PreparedScenario p = *prepared_;
-    io::applyMode(p.scenario, mode);
+    io::overrideMode(p.scenario, mode);
+    p.config = io::plannerConfig(p.scenario);
+    p.config.seed = p.seed;
     auto run = [&](int threads) {
       tbb::global_control c(tbb::global_control::max_allowed_parallelism, threads);
-      const Solution s = io::runPlanner(p, io::paperPlanners(p.scenario));
+      const Solution s = pipeline::plan(p, p.config);
       std::vector<std::vector<int>> out;
       for (const auto& part : s.partials) {
         out.push_back(part.plan.covered);
@@ -321,16 +324,16 @@ TEST(ScenarioStrategy, ClearanceDefaultsToOneCentimetreInModeBestOnly) {
                            "targets: [{rectangle: {size: [1, 1]}}]\n";
   io::Scenario best = io::loadScenario(dir.write("a.yaml", base));
   EXPECT_EQ(best.task.clearance, io::kBestModeClearance);
-  io::applyMode(best, "paper");
+  io::overrideMode(best, "paper");
   EXPECT_EQ(best.task.clearance, 0.0);
-  io::applyMode(best, "best");
+  io::overrideMode(best, "best");
   EXPECT_EQ(best.task.clearance, io::kBestModeClearance);
   EXPECT_EQ(
       io::loadScenario(dir.write("b.yaml", base + "algorithm: {mode: paper}\n")).task.clearance,
       0.0);
   io::Scenario given = io::loadScenario(dir.write("c.yaml", base + "task: {clearance: 0.002}\n"));
   EXPECT_EQ(given.task.clearance, 0.002);
-  io::applyMode(given, "paper");
+  io::overrideMode(given, "paper");
   EXPECT_EQ(given.task.clearance, 0.002);
 }
 

@@ -105,7 +105,7 @@ placements: {poses: [[0, 0, 0]]}
   expectFile(in["meshes"][0], tmp.path() / "meshes/wall.stl");
   EXPECT_EQ(in["meshes"][0]["path"], (tmp.path() / "meshes/wall.stl").lexically_normal().string());
 
-  const json summary = io::summaryToJson(s, {}, "run_000/solution.json", 1.0);
+  const json summary = io::summaryToJson(s, pipeline::summarize({}, 1.0), "run_000/solution.json");
   EXPECT_EQ(summary["placecover_version"], kVersion);
   EXPECT_EQ(summary["inputs"]["scenario"]["hash"], in["scenario"]["hash"]);
   EXPECT_FALSE(summary["inputs"]["scenario"].contains("text"));
@@ -149,7 +149,7 @@ class EditedInputs : public ::testing::Test {
     }
     scenario_ = tmp_.write("scenarios/s/scenario.yaml", readFile(testing::smallScenario()));
     const io::PreparedScenario p = io::prepareScenario(io::loadScenario(scenario_), 3);
-    const placement::Solution sol = io::runPlanner(p, io::paperPlanners(p.scenario));
+    const placement::Solution sol = pipeline::plan(p, p.config);
     solution_ = io::solutionToJson(p, sol);
     file_ = tmp_.write("out/solution.json", solution_.dump());
   }

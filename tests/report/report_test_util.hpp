@@ -20,7 +20,7 @@ inline const nlohmann::json& smallSolution() {
     const auto cache = std::filesystem::temp_directory_path() / "placecover-test-cache";
     ::setenv("PLACECOVER_CACHE_DIR", cache.c_str(), 0);
     const io::PreparedScenario p = io::prepareScenario(io::loadScenario(smallScenario()), 3);
-    const placement::Solution sol = io::runPlanner(p, io::paperPlanners(p.scenario));
+    const placement::Solution sol = pipeline::plan(p, p.config);
     nlohmann::json j = io::solutionToJson(p, sol);
     j["scenario"]["file"] = smallScenario().string();
     return j;

@@ -24,6 +24,15 @@ class MstTourSolver : public TourSolver {
   std::vector<int> solve(const Eigen::MatrixXd& cost, int start) const override;
 };
 
+/// The MST preorder walk improved by 2-opt + Or-opt moves until none shortens it (at most
+/// kPasses passes; no exact step, so cheaper than ExactLocalTourSolver on large tours). Never
+/// longer than the MST walk.
+class MstLocalTourSolver : public TourSolver {
+ public:
+  static constexpr int kPasses = 50;
+  std::vector<int> solve(const Eigen::MatrixXd& cost, int start) const override;
+};
+
 /// Settings of ExactLocalTourSolver.
 struct ExactLocalTourSettings {
   int max_exact_nodes = 13;  ///< Held-Karp up to this many nodes (O(2^n n^2)), local search above

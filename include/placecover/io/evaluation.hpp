@@ -1,41 +1,30 @@
 #pragma once
 /// @file
-/// Repeated seeded runs of the planner on one scenario and their statistics (the paper's
-/// Table III, Figs. 7 and 8).
+/// The files of an evaluation (pipeline::evaluate): runs.csv, summary.json, fig7.csv, fig8.csv.
 
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "placecover/io/scenario_run.hpp"
+#include "placecover/io/scenario.hpp"
 #include "placecover/pipeline/evaluation.hpp"
 
 namespace placecover::io {
 
-struct BoundResult;
-
-using pipeline::boundFields;
-using pipeline::fieldsOf;
-using pipeline::meanStd;
-using pipeline::MeanStd;
-using pipeline::metricFields;
-using pipeline::RunMetrics;
-using pipeline::runMetrics;
-
-/// Sets the bound fields of @p m from `placecover bound`'s result for the same seed.
-void addBound(RunMetrics& m, const BoundResult& bound);
-
 /// One CSV row per run, with a header line.
-std::string runsCsv(const std::vector<RunMetrics>& runs);
+std::string runsCsv(const std::vector<pipeline::RunMetrics>& runs);
 
-/// summary.json: format "placecover-evaluation", mean/std of every metric, Fig. 7 (coverage after
-/// k partial solutions, runs that stopped earlier keep their final coverage) and Fig. 8 data
-/// (runtime, coverage after every partial solution of every run), and @p first_solution (the
-/// relative path of one run's solution.json). @p interrupted: the evaluation was stopped by a
-/// signal, @p runs are the runs finished before it ("interrupted": true).
-nlohmann::json summaryToJson(const Scenario& scenario, const std::vector<RunMetrics>& runs,
-                             const std::string& first_solution, double coverage_target = 0.967,
-                             bool interrupted = false);
+/// fig7.csv: partial_solutions, coverage_mean, coverage_std.
+std::string fig7Csv(const pipeline::Evaluation& evaluation);
+
+/// fig8.csv: runtime_s, coverage of every partial solution of every run.
+std::string fig8Csv(const pipeline::Evaluation& evaluation);
+
+/// summary.json: format "placecover-evaluation", mean/std of every metric, Fig. 7 and Fig. 8
+/// data, the coverage target, "interrupted" (the evaluation was stopped by a signal, its runs
+/// are those finished before), and @p first_solution (the relative path of one run's
+/// solution.json).
+nlohmann::json summaryToJson(const Scenario& scenario, const pipeline::Evaluation& evaluation,
+                             const std::string& first_solution);
 
 }  // namespace placecover::io

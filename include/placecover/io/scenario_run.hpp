@@ -1,70 +1,53 @@
 #pragma once
 /// @file
-/// Turning a Scenario into a planning problem (collision model, validator, candidate poses,
-/// target points, reachability map) and running the combined planner on it.
+/// A Scenario as the pipeline's problem and settings, and its prepared form (pipeline::prepare
+/// does the work).
 
-#include <functional>
 #include <memory>
 #include <string>
 
 #include "placecover/io/scenario.hpp"
 #include "placecover/pipeline/problem.hpp"
-#include "placecover/placement/combined_planner.hpp"
-#include "placecover/placement/verified_planner.hpp"
-#include "placecover/reachability/reachability_map.hpp"
 
 namespace placecover::io {
 
-/// A scenario ready to plan: everything built once and shared read-only.
-/// The pipeline::PreparedProblem part is what the planner sees; the rest is where it came from.
+using pipeline::StatusCallback;
+
+/// A scenario ready to plan: the pipeline's prepared problem plus the scenario, the problem and
+/// the settings it was prepared from (config.seed is the run's seed).
 struct PreparedScenario : pipeline::PreparedProblem {
   Scenario scenario;
-  std::uint64_t seed = 1;
-  bool map_from_cache = false;
-  std::string map_file;
-  double map_seconds = 0.0;      ///< loading or building the map (s)
-  double prepare_seconds = 0.0;  ///< everything in prepareScenario (s)
+  pipeline::Problem problem;
+  pipeline::PlannerConfig config;
 };
 
-/// Status lines for the user (stderr), e.g. "building reachability map ...".
-using StatusCallback = std::function<void(const std::string&)>;
+/// The scenario's settings as the pipeline's one config tree (seed: the scenario's).
+pipeline::PlannerConfig plannerConfig(const Scenario& scenario);
 
-/// Builds the problem of @p scenario with target points drawn from @p seed.
-/// @throws Error when no candidate placement is valid in the transport configuration.
+/// The scenario as the pipeline's problem: robot, environment, the target surfaces (sampled per
+/// seed), the candidate poses (placements.poses, then the grid), the map file and the
+/// reachability keys the scenario gives; errors name the scenario file.
+pipeline::Problem problemOf(const Scenario& scenario);
+
+/// The names of the scenario's solid targets (the no-coverage diagnosis names them).
+std::vector<std::string> solidTargets(const Scenario& scenario);
+
+/// pipeline::prepare() of @p scenario with target points drawn from @p seed; @p previous (a
+/// preparation of the same scenario file, maybe other settings) lends its world when its
+/// clearances and map settings are the same.
+/// @throws ParseError naming the scenario file when no candidate placement is valid in the
+///         transport configuration, or naming the map file for a map that does not match
 PreparedScenario prepareScenario(Scenario scenario, std::uint64_t seed,
-                                 const StatusCallback& status = {});
+                                 const StatusCallback& status = {},
+                                 const PreparedScenario* previous = nullptr);
 
 /// The same problem for another seed: only the target points depend on the seed, so the
 /// collision model, validator, candidate poses and map are shared with @p prepared.
 PreparedScenario reseedScenario(const PreparedScenario& prepared, std::uint64_t seed);
 
-/// The scenario's settings as the pipeline's one config tree (seed: the scenario's).
-pipeline::PlannerConfig plannerConfig(const Scenario& scenario);
-
-/// The planner pieces the scenario's settings name (pipeline::makePlanners).
-coverage::CoveragePlanners paperPlanners(const Scenario& scenario);
-
-/// Settings of Algorithm 1 from the scenario.
-placement::CombinedSettings combinedSettings(const Scenario& scenario, std::uint64_t seed);
-
-/// Settings of the verified planner (mode best) from the scenario.
-placement::VerifiedPlanSettings verifiedSettings(const Scenario& scenario);
-
-/// Sets algorithm.mode to @p mode ("paper" | "best") with that mode's selector, relation and
-/// pruning defaults (the CLI's --mode). @throws InvalidArgument for another name.
-void applyMode(Scenario& scenario, const std::string& mode);
-
-/// Why @p solution covers no target point (empty when it covers some): one line naming the phase
-/// that came up empty and its likely cause. Phases: "reachability relation" (no candidate pose
-/// reaches a point according to the map, or the reach bound), "verification" (mode best: the
-/// reach bound allows pairs but IK + validator found no valid configuration), "guard sampling"
-/// (points reachable, but IK + validator found no guard), "trajectory planning" (guards found,
-/// but no edge connected them to the transport configuration).
-std::string noCoverageReason(const PreparedScenario& prepared, const placement::Solution& solution);
-
-/// pipeline::plan() on a prepared scenario with @p planners, for its seed.
-placement::Solution runPlanner(const PreparedScenario& prepared,
-                               const coverage::CoveragePlanners& planners,
-                               const placement::CombinedProgress& progress = {});
+/// Sets algorithm.mode to @p mode ("paper" | "best") with that mode's strategy and pruning
+/// defaults, keeping a task.clearance the scenario gives (the CLI's --mode).
+/// @throws InvalidArgument for another name.
+void overrideMode(Scenario& scenario, const std::string& mode);
 
 }  // namespace placecover::io

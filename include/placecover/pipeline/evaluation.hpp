@@ -1,14 +1,18 @@
 #pragma once
 /// @file
-/// Statistics of repeated seeded runs of the planner (the paper's Table III, Figs. 7 and 8):
-/// the metrics of one run and their mean / standard deviation. The files they go into (runs.csv,
-/// summary.json) are io's (io/evaluation.hpp).
+/// Repeated seeded runs of the planner and their statistics (the paper's Table III, Figs. 7 and
+/// 8): evaluate() runs the seed loop (with the bound per run on request), the metrics of one run,
+/// their mean / standard deviation and the figures' data. The files they go into (runs.csv,
+/// summary.json, fig7.csv, fig8.csv) are io's (io/evaluation.hpp).
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "placecover/pipeline/bound.hpp"
+#include "placecover/pipeline/problem.hpp"
 #include "placecover/placement/combined_planner.hpp"
 
 namespace placecover::pipeline {
@@ -62,5 +66,66 @@ struct MeanStd {
   double std = 0;
 };
 MeanStd meanStd(const std::vector<double>& values);
+
+/// Sets the bound fields of @p m from computeBound's result for the same seed.
+void addBound(RunMetrics& m, const BoundResult& bound);
+
+/// Fig. 7: mean and std of the coverage after k = 1, 2, ... partial solutions (a run that
+/// stopped earlier keeps its final coverage).
+struct CoverageCurve {
+  std::vector<int> k;
+  std::vector<double> mean;
+  std::vector<double> std;
+};
+
+/// An evaluation: its runs and their statistics.
+struct Evaluation {
+  std::vector<RunMetrics> runs;  ///< the finished runs, in seed order
+  bool interrupted = false;      ///< stopped before every run was done
+  double coverage_target = 0.967;
+  /// Mean and std of every metric of fieldsOf(runs), in that order.
+  std::vector<std::pair<std::string, MeanStd>> metrics;
+  CoverageCurve fig7;
+  /// Fig. 8: (planner time s, coverage) after every partial solution of every run.
+  std::vector<std::pair<double, double>> fig8;
+};
+
+/// The statistics of @p runs (metrics, fig7, fig8).
+Evaluation summarize(std::vector<RunMetrics> runs, double coverage_target = 0.967,
+                     bool interrupted = false);
+
+/// Settings of evaluate().
+struct EvaluateSettings {
+  int runs = 10;  ///< seeds first_seed, first_seed + 1, ...
+  std::uint64_t first_seed = 1;
+  double coverage_target = 0.967;  ///< of placements_at_coverage and the bound (0, 1]
+  bool bound = false;              ///< also computeBound per run (cached)
+};
+
+/// One finished (or interrupted) run, as evaluate() reports it.
+struct EvaluatedRun {
+  int index = 0;
+  const PreparedProblem& prepared;  ///< the problem of the run's seed
+  const PlannerConfig& config;      ///< with the run's seed
+  const placement::Solution& solution;
+  const RunMetrics* metrics = nullptr;  ///< null for an interrupted run (no sample)
+};
+
+/// Callbacks of evaluate().
+struct EvaluateCallbacks {
+  /// After each run (also an interrupted one, which is the last).
+  std::function<void(const EvaluatedRun&)> on_run;
+  /// Polled by the planner (thread-safe): true stops the run in progress (marked interrupted,
+  /// not a sample) and the evaluation.
+  std::function<bool()> should_stop;
+};
+
+/// Runs the planner settings.runs times on @p problem, prepared as @p prepared (for any seed:
+/// only the targets are drawn anew per seed), with @p config for the seeds first_seed,
+/// first_seed + 1, ...; the bound per run when settings.bound; then summarize().
+/// @throws InvalidArgument for runs < 1 or a coverage target outside (0, 1]; as plan()
+Evaluation evaluate(const PreparedProblem& prepared, const Problem& problem,
+                    const PlannerConfig& config, const EvaluateSettings& settings,
+                    const EvaluateCallbacks& callbacks = {});
 
 }  // namespace placecover::pipeline

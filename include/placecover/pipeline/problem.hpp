@@ -3,7 +3,11 @@
 /// A planning problem as plain data (no file paths), its prepared form, and plan(): the composition
 /// root that the CLI (through io) and the Python module call.
 
+#include <filesystem>
+#include <functional>
 #include <memory>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "placecover/collision/collision_model.hpp"
@@ -11,6 +15,7 @@
 #include "placecover/coverage/coverage_types.hpp"
 #include "placecover/geometry/mesh.hpp"
 #include "placecover/pipeline/config.hpp"
+#include "placecover/placement/candidates.hpp"
 #include "placecover/placement/combined_planner.hpp"
 #include "placecover/placement/verified_planner.hpp"
 #include "placecover/reachability/map_build.hpp"
@@ -19,25 +24,73 @@
 
 namespace placecover::pipeline {
 
+/// Status lines for the user (stderr), e.g. "building reachability map ...".
+using StatusCallback = std::function<void(const std::string&)>;
+
 /// What to plan: the robot, its world, the points to cover, where the base may stand and the
-/// robot's reachability map.
+/// robot's reachability map, as plain data (no settings; the settings are a PlannerConfig).
 struct Problem {
   std::shared_ptr<const robot::RobotModel> robot;
-  std::vector<collision::EnvironmentMesh> environment;    ///< obstacles, world frame
-  std::shared_ptr<const coverage::TargetPoints> targets;  ///< T, world frame
-  std::vector<Eigen::Isometry3d> poses;                   ///< candidate base poses X_WB
+  std::vector<collision::EnvironmentMesh> environment;  ///< obstacles, world frame
+  /// T, world frame; unset: algorithm.target_points points drawn from target_surface with the
+  /// run seed (sampleTargets).
+  std::shared_ptr<const coverage::TargetPoints> targets;
+  geometry::TriangleMesh target_surface;  ///< world frame (used when targets is unset)
+  std::vector<Eigen::Isometry3d> poses;   ///< candidate base poses X_WB
+  /// More candidate poses on ground grids (after poses; placement::gridPoses).
+  std::vector<placement::GroundRegion> regions;
+  /// The reachability map: this one, else the file map_file, else the map cache's map of the
+  /// config's reachability settings (loaded or built). A given map or file is checked against the
+  /// robot, its allowed-collision pairs, the map version and the reachability.* settings in
+  /// given_keys (checkMap).
   std::shared_ptr<const reachability::ReachabilityMap> map;
+  std::filesystem::path map_file;
+  /// Dotted setting keys the user set explicitly (e.g. "reachability.resolution").
+  std::set<std::string> given_keys;
+  /// The file the problem and its settings came from ("" for none): errors about the problem
+  /// (no valid candidate pose, a map that does not match) name it.
+  std::string source;
 };
 
-/// A problem with its shared read-only pieces built once (a run per seed reuses them).
-struct PreparedProblem {
+/// Where the map of a prepared world came from.
+enum class MapOrigin {
+  kGiven,   ///< the problem's map or map file (named by the user)
+  kCached,  ///< the map cache's file
+  kBuilt,   ///< built now (and stored in the cache)
+};
+
+/// "given", "cached" or "built".
+const char* toString(MapOrigin origin);
+
+/// The world a query is planned in (OMPL's SpaceInformation): the robot, the collision model
+/// padded for the task's clearances, the state validator and the reachability map. A run per
+/// seed, or another query with the same clearances and map, reuses it.
+struct PreparedWorld {
   std::shared_ptr<const robot::RobotModel> robot;
   std::shared_ptr<const collision::CollisionModel> collision;
   std::shared_ptr<const constraints::StateValidator> validator;
+  std::shared_ptr<const reachability::ReachabilityMap> map;
+  /// Hash of the environment meshes and their clearances (the relation cache's key).
+  std::uint64_t environment_hash = 0;
+  coverage::TaskSettings task;  ///< the clearances the collision model is padded for
+  MapConfig map_config;         ///< the reachability settings the map was asked with
+  MapOrigin map_origin = MapOrigin::kBuilt;
+  std::string map_file;      ///< the map's file ("" for a map given as an object)
+  double map_seconds = 0.0;  ///< loading or building the map (s)
+};
+
+/// What is asked in a world (OMPL's ProblemDefinition): the target points, the candidate poses
+/// valid in the transport configuration, and the run seed.
+struct PreparedQuery {
   std::size_t candidates_total = 0;  ///< candidate poses before the transport filter
   std::vector<Eigen::Isometry3d> G;  ///< candidate poses valid in the transport configuration
   std::shared_ptr<const coverage::TargetPoints> targets;
-  std::shared_ptr<const reachability::ReachabilityMap> map;
+  std::uint64_t seed = 1;
+};
+
+/// A world and a query: everything plan() needs, built once and shared read-only.
+struct PreparedProblem : PreparedWorld, PreparedQuery {
+  double prepare_seconds = 0.0;  ///< everything in prepare() (s)
 };
 
 /// The collision model's padding for @p task: clearance for the links, tool_clearance for the
@@ -49,24 +102,69 @@ collision::PaddingSettings paddingOf(const coverage::TaskSettings& task);
 bool sameWorldTask(const coverage::TaskSettings& a, const coverage::TaskSettings& b);
 
 /// Builds the collision model (padded by @p task's clearances, paddingOf) and the state
-/// validator and keeps the
-/// @p poses where the robot in its transport configuration is valid. Targets and map stay unset.
-PreparedProblem prepareWorld(std::shared_ptr<const robot::RobotModel> robot,
-                             std::vector<collision::EnvironmentMesh> environment,
-                             const std::vector<Eigen::Isometry3d>& poses,
-                             const coverage::TaskSettings& task);
+/// validator. The map stays unset (attachMap). @throws InvalidArgument for a missing robot.
+PreparedWorld prepareWorld(std::shared_ptr<const robot::RobotModel> robot,
+                           std::vector<collision::EnvironmentMesh> environment,
+                           const coverage::TaskSettings& task);
 
-/// prepareWorld() plus the problem's targets and map.
-/// @throws InvalidArgument for a missing robot, targets or map.
-PreparedProblem prepare(const Problem& problem, const coverage::TaskSettings& task);
+/// Sets @p world's map: @p problem's map or map file (checked, checkMap), else the map cache's
+/// map for @p map (loaded or built and stored).
+/// @throws ParseError naming the map file for a map that does not match (checkMap)
+void attachMap(PreparedWorld& world, const Problem& problem, const MapConfig& map,
+               const StatusCallback& status = {});
+
+/// A map given by the user must have been built for @p collision's robot, with its
+/// allowed-collision pairs and this map version, and with every reachability.* setting of
+/// @p given_keys as @p wanted says. @p file names the map in the error ("" for a map object),
+/// @p source the settings' file.
+/// @throws ParseError (file) or InvalidArgument (no file) naming what differs
+void checkMap(const reachability::ReachabilityMap& map, const collision::CollisionModel& collision,
+              const MapConfig& wanted, const std::set<std::string>& given_keys,
+              const std::string& file, const std::string& source);
+
+/// The candidate poses of @p problem: its poses, then its grids' poses.
+std::vector<Eigen::Isometry3d> candidatePoses(const Problem& problem);
+
+/// The query of @p poses in @p world: the poses where the robot in its transport configuration
+/// is valid, and @p targets. @throws ParseError (@p source) or InvalidArgument (no source) when
+/// none of the poses is valid.
+PreparedQuery prepareQuery(const PreparedWorld& world, const std::vector<Eigen::Isometry3d>& poses,
+                           std::shared_ptr<const coverage::TargetPoints> targets,
+                           std::uint64_t seed, const std::string& source = "");
+
+/// The target points of @p problem for @p config's seed: its points, else
+/// algorithm.target_points drawn from its target surface. @throws InvalidArgument for none.
+std::shared_ptr<const coverage::TargetPoints> targetsOf(const Problem& problem,
+                                                        const PlannerConfig& config);
+
+/// Options of prepare().
+struct PrepareOptions {
+  StatusCallback status;
+  /// A problem prepared before: its world (and candidate poses) are reused when it was built for
+  /// the same robot, environment, clearances and map settings (the caller guarantees that the
+  /// Problem is the same); only the targets are drawn anew.
+  const PreparedProblem* previous = nullptr;
+};
+
+/// The world and the query of @p problem with @p config's settings, in this order: collision
+/// model and validator, candidate poses (ParseError or InvalidArgument when none is valid),
+/// target points for config.seed, map (attachMap). The CLI and the Python module both call it.
+/// @throws InvalidArgument for a missing robot or targets; as attachMap, prepareQuery
+PreparedProblem prepare(const Problem& problem, const PlannerConfig& config,
+                        const PrepareOptions& options = {});
+
+/// @p prepared for another seed: only the target points depend on the seed, so the world and
+/// the candidate poses are shared.
+PreparedProblem reseed(const PreparedProblem& prepared, const Problem& problem,
+                       const PlannerConfig& config);
 
 /// @p count target points drawn area-weighted from @p surface with the run seed @p seed (the
 /// same points the CLI plans for that seed).
 std::shared_ptr<const coverage::TargetPoints> sampleTargets(const geometry::TriangleMesh& surface,
                                                             int count, std::uint64_t seed);
 
-/// Builds the reachability map of @p collision's robot with @p map settings (no cache).
-std::shared_ptr<const reachability::ReachabilityMap> buildMap(
+/// Builds the reachability map of @p collision with @p map settings (no cache).
+std::shared_ptr<const reachability::ReachabilityMap> buildMapOf(
     const collision::CollisionModel& collision, const MapConfig& map,
     const reachability::BuildProgress& progress = {});
 
@@ -83,10 +181,8 @@ placement::Solution plan(const PreparedProblem& problem, const PlannerConfig& co
                          const coverage::CoveragePlanners& planners,
                          const placement::CombinedProgress& progress = {});
 
-/// Algorithm 1's settings in @p config.
+/// Algorithm 1's settings in @p config (the map relation's orientation is the relation
+/// strategy's).
 placement::CombinedSettings combinedSettings(const PlannerConfig& config);
-
-/// The verified planner's settings in @p algorithm (relation verified).
-placement::VerifiedPlanSettings verifiedSettings(const AlgorithmConfig& algorithm);
 
 }  // namespace placecover::pipeline

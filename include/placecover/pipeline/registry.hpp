@@ -1,10 +1,12 @@
 #pragma once
 /// @file
-/// Planner strategies by name. Each strategy is one file in src/pipeline/strategies/ with a
-/// factory, registered by one line of src/pipeline/strategies.def (docs/architecture.md shows the
-/// steps). Kinds: "guards" (GuardSampler), "edges" (EdgeSolver + EdgeStrategy), "tour"
-/// (TourSolver), and the placement choices "relation", "selector" and "improve", which the
-/// pipeline's plan() dispatches on.
+/// Planner strategies by name. Each strategy has a factory in a file of src/pipeline/strategies/,
+/// registered by one line of src/pipeline/strategies.def (docs/extending.md shows the steps); the
+/// algorithms themselves live in their layer (coverage, placement). Kinds: "guards"
+/// (GuardSampler), "edges" (EdgeSolver + EdgeStrategy), "tour" (TourSolver), "relation" (a
+/// RelationStrategy: Algorithm 1 on the map relation or the verified planner), "selector" and
+/// "improve" (the verified planner's placement choice). A name that is not registered is an
+/// error, never a default.
 
 #include <memory>
 #include <string>
@@ -13,6 +15,8 @@
 
 #include "placecover/coverage/coverage_planner.hpp"
 #include "placecover/pipeline/config.hpp"
+#include "placecover/placement/combined_planner.hpp"
+#include "placecover/placement/verified_planner.hpp"
 
 namespace placecover::pipeline {
 
@@ -26,6 +30,23 @@ using GuardFactory = std::shared_ptr<const coverage::GuardSampler> (*)(const Pla
 using EdgeFactory = EdgePieces (*)(const PlannerConfig&);
 using TourFactory = std::shared_ptr<const coverage::TourSolver> (*)(const PlannerConfig&);
 
+/// What a "relation" strategy does: plans the placements of a problem on its reachability
+/// relation (the paper's Algorithm 1 on the map, or the verified planner).
+class RelationStrategy {
+ public:
+  virtual ~RelationStrategy() = default;
+  virtual placement::Solution plan(const placement::CombinedProblem& problem,
+                                   const PlannerConfig& config,
+                                   const coverage::CoveragePlanners& planners,
+                                   const placement::CombinedProgress& progress) const = 0;
+};
+
+using RelationFactory = std::shared_ptr<const RelationStrategy> (*)(const PlannerConfig&);
+/// A "selector" names how the verified planner chooses placements.
+using SelectorFactory = placement::SelectorKind (*)(const PlannerConfig&);
+/// An "improve" strategy names the verified planner's step after the selector.
+using ImproveFactory = placement::ImproveKind (*)(const PlannerConfig&);
+
 /// One registered strategy.
 struct StrategyInfo {
   std::string_view kind;          ///< "guards", "edges", "tour", "relation", "selector", "improve"
@@ -34,6 +55,9 @@ struct StrategyInfo {
   GuardFactory guards = nullptr;  ///< set for kind "guards"
   EdgeFactory edges = nullptr;    ///< set for kind "edges"
   TourFactory tour = nullptr;     ///< set for kind "tour"
+  RelationFactory relation = nullptr;  ///< set for kind "relation"
+  SelectorFactory selector = nullptr;  ///< set for kind "selector"
+  ImproveFactory improve = nullptr;    ///< set for kind "improve"
 };
 
 /// Every registered strategy, kinds in the order above, names in registration order.
@@ -49,5 +73,14 @@ const StrategyInfo& findStrategy(std::string_view kind, std::string_view name);
 /// The coverage planner pieces @p config names (algorithm.guards, .edges, .tour, .prune_guards).
 /// @throws InvalidArgument for a name that is not registered.
 coverage::CoveragePlanners makePlanners(const PlannerConfig& config);
+
+/// The relation strategy @p config names (algorithm.relation). @throws InvalidArgument for a
+/// name that is not registered.
+std::shared_ptr<const RelationStrategy> makeRelation(const PlannerConfig& config);
+
+/// The verified planner's settings @p config names (algorithm.selector, .improve through the
+/// registry; reach dilation, IK attempts, pruning, ILP time limit).
+/// @throws InvalidArgument for a selector or improve name that is not registered.
+placement::VerifiedPlanSettings verifiedPlanSettings(const PlannerConfig& config);
 
 }  // namespace placecover::pipeline

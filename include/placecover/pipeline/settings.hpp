@@ -34,7 +34,15 @@ struct SettingInfo {
   bool max_open = false;     ///< max itself is not allowed
   std::string_view choices;  ///< strings: registry kind whose names are allowed, or "a|b|c"
   bool limit = false;        ///< the range is (partly) an input limit of docs/limits.md
+  /// An algorithm setting the verified relation depends on (the rows of sections "", "task" and
+  /// "reachability" all count; affectsRelation()).
+  bool verification = false;
 };
+
+/// True when the verified relation depends on @p info: every row of sections "" (the seed),
+/// "task" and "reachability", and the algorithm rows marked `verification`. The relation cache
+/// key of pipeline/bound hashes exactly these rows.
+bool affectsRelation(const SettingInfo& info);
 
 /// A setting of one config object.
 struct Setting {

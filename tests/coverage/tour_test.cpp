@@ -6,7 +6,6 @@
 
 #include "placecover/core/rng.hpp"
 #include "placecover/coverage/tour_solver.hpp"
-#include "placecover/placement/bitset.hpp"
 
 namespace placecover::coverage {
 namespace {
@@ -55,15 +54,26 @@ TEST(MetricClosure, RecoversShortestPathsThroughMissingEdges) {
   EXPECT_EQ(shortestPath(next, 0, 2), (std::vector<int>{0, 1, 2}));
 }
 
-TEST(Bitset, SubtractCountAndIds) {
-  placement::Bitset a(130);
-  placement::Bitset b(130);
-  for (int i : {0, 63, 64, 129}) a.set(static_cast<std::size_t>(i));
-  b.set(64);
-  a.subtract(b);
-  EXPECT_EQ(a.count(), 3U);
-  EXPECT_EQ(a.ids(), (std::vector<int>{0, 63, 129}));
-  EXPECT_FALSE(a.none());
+// mst_2opt: never worse than the MST walk it starts from, a valid tour from the start node.
+TEST(MstLocalTour, NeverWorseThanTheMstWalk) {
+  Rng rng(7);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int n = 3 + trial % 9;
+    std::vector<Eigen::Vector2d> p(static_cast<std::size_t>(n));
+    for (auto& x : p) x = Eigen::Vector2d(rng.uniform(), rng.uniform());
+    Eigen::MatrixXd cost(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) cost(i, j) = (p[i] - p[j]).norm();
+    }
+    const auto order = MstLocalTourSolver().solve(cost, 0);
+    ASSERT_EQ(order.size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(order.front(), 0);
+    std::vector<int> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    const auto mst = MstTourSolver().solve(cost, 0);
+    EXPECT_LE(tourCost(cost, order), tourCost(cost, mst) + 1e-12);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,2 @@
+file(GLOB PLACECOVER_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+placecover_add_test(test_core SOURCES ${PLACECOVER_CORE_TESTS} DEPS placecover::core)
