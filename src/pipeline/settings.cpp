@@ -147,6 +147,11 @@ SettingRef SettingRow::ref(PlannerConfig& config) const {
   return std::visit([&](auto f) -> SettingRef { return f(config); }, field);
 }
 
+bool affectsRelation(const SettingRow& row) {
+  const std::string_view section = row.section();
+  return row.verification || section.empty() || section == "task" || section == "reachability";
+}
+
 bool SettingRow::numeric() const { return field.index() <= 2; }
 
 SettingRows coreSettings() { return rowsOf(kRows); }

@@ -36,7 +36,7 @@ TEST(PaperMode, SmallScenarioSolutionsAreTheRecordedOnes) {
                                       "scenarios/small_humanoid/scenario.yaml");
     pipeline::applyMode(s.config, "paper", s.given);
     const io::PreparedScenario p = io::prepareScenario(std::move(s), seed);
-    const placement::Solution sol = io::runPlanner(p, io::paperPlanners(p.scenario));
+    const placement::Solution sol = pipeline::plan(p, p.config);
     const auto& want = recorded[seed - 1];
     ASSERT_EQ(sol.partials.size(), want.size()) << "seed " << seed;
     for (std::size_t k = 0; k < want.size(); ++k) {

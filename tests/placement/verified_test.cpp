@@ -7,6 +7,7 @@
 #include "../support/temp_dir.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/io/scenario_run.hpp"
+#include "placecover/pipeline/registry.hpp"
 #include "placecover/placement/lazy_greedy.hpp"
 #include "placecover/placement/set_cover.hpp"
 #include "placecover/placement/verified_planner.hpp"
@@ -227,8 +228,8 @@ TEST_F(Verified, RelationDoesNotDependOnTheThreadCountOrTheCallOrder) {
 TEST_F(Verified, IlpNeedsNoMorePlacementsThanTheGreedyAndPlansCoverEverything) {
   const auto& p = *prepared_;
   CombinedProblem problem{p.validator, p.targets.get(), p.G, p.map.get()};
-  const auto cs = io::combinedSettings(p.scenario, p.seed);
-  const auto planners = io::paperPlanners(p.scenario);
+  const auto cs = pipeline::combinedSettings(p.config);
+  const auto planners = pipeline::makePlanners(p.config);
   VerifiedPlanSettings vs;
   vs.improve = ImproveKind::kNone;
   const Solution greedy = planVerified(problem, cs, vs, planners);
@@ -254,9 +255,11 @@ TEST_F(Verified, SameSeedSameSolutionAtOneAndTwoThreadsInBothModes) {
   for (const std::string mode : {"paper", "best"}) {
     io::PreparedScenario p = *prepared_;
     pipeline::applyMode(p.scenario.config, mode, p.scenario.given);
+    p.config = p.scenario.config;
+    p.config.seed = p.seed;
     auto run = [&](int threads) {
       tbb::global_control c(tbb::global_control::max_allowed_parallelism, threads);
-      const Solution s = io::runPlanner(p, io::paperPlanners(p.scenario));
+      const Solution s = pipeline::plan(p, p.config);
       std::vector<std::vector<int>> out;
       for (const auto& part : s.partials) {
         out.push_back(part.plan.covered);

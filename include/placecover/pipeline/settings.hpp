@@ -75,6 +75,9 @@ struct SettingRow {
   Range range;               ///< numbers
   std::string_view choices;  ///< strings: registry kind whose names are allowed, or "a|b|c"
   std::string_view doc;      ///< one line
+  /// An algorithm setting the verified relation depends on (rows of sections "" (the seed),
+  /// "task" and "reachability" count anyway; affectsRelation()).
+  bool verification = false;
 
   /// "task", "algorithm", "reachability", or "" (seed).
   std::string_view section() const;
@@ -91,7 +94,18 @@ struct SettingRow {
     r.mode = rule;
     return r;
   }
+  /// Chainable: marks a row the verified relation depends on (its cache key hashes it).
+  constexpr SettingRow verifies() const {
+    SettingRow r = *this;
+    r.verification = true;
+    return r;
+  }
 };
+
+/// True when the verified relation depends on @p row: every row of sections "" (the seed),
+/// "task" and "reachability", and the rows marked `verification`. The relation cache key of
+/// pipeline/bound hashes exactly these rows.
+bool affectsRelation(const SettingRow& row);
 
 namespace detail {
 template <typename T>

@@ -8,9 +8,11 @@ namespace placecover::pipeline {
 namespace {
 constexpr SettingRow kVerifiedRows[] = {
     number("algorithm.reach_dilation", "", PLACECOVER_FIELD(algorithm.reach_dilation), 1,
-           closed(0, 8), "voxels added to the map's reach bound"),
+           closed(0, 8), "voxels added to the map's reach bound")
+        .verifies(),
     number("algorithm.verify_ik_attempts", "", PLACECOVER_FIELD(algorithm.verify_ik_attempts), 4,
-           closed(1, 1000), "IK attempts per verified pose x point pair"),
+           closed(1, 1000), "IK attempts per verified pose x point pair")
+        .verifies(),
 };
 constexpr SettingRow kSetCoverRows[] = {
     number("algorithm.ilp_time_limit", "s", PLACECOVER_FIELD(algorithm.ilp_time_limit), 10.0,
