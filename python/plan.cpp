@@ -19,9 +19,9 @@
 #include "placecover/io/config_json.hpp"
 #include "placecover/io/evaluation.hpp"
 #include "placecover/io/solution_json.hpp"
+#include "placecover/pipeline/settings.hpp"
 #include "placecover/placement/candidates.hpp"
 #include "placecover/reachability/map_cache.hpp"
-#include "placecover/pipeline/settings.hpp"
 #include "thread_limit.hpp"
 
 namespace placecover::python {

@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
   try {
     for (const auto& file : files) {
       io::Scenario scenario = io::loadScenario(file);
-      if (const char* mode = std::getenv("PLACECOVER_MODE")) pipeline::applyMode(scenario.config, mode, scenario.given);
+      if (const char* mode = std::getenv("PLACECOVER_MODE"))
+        pipeline::applyMode(scenario.config, mode, scenario.given);
       const auto base = io::prepareScenario(scenario, scenario.config.seed);
       std::printf("%s: setup %.2f s, map %s in %.2f s\n", scenario.name.c_str(),
                   base.prepare_seconds, pipeline::toString(base.map_origin), base.map_seconds);

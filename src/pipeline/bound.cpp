@@ -139,7 +139,7 @@ std::uint64_t relationKey(const PreparedProblem& p, const PlannerConfig& config,
   Hasher h;
   // 3: the settings part is relationSettingsKey(); 2: witnesses of every found configuration.
   h.str("placecover-verified-relation-4");  // 4: the seed library of the default effort
-  h.str("padding-2");  // the end effector is exempt from task.clearance
+  h.str("padding-2");                       // the end effector is exempt from task.clearance
   h.value(p.robot->hash());
   for (const auto& pair : p.collision->acm().pairs()) {  // robot config `acm` changes them
     h.value(pair.link_a);

@@ -134,8 +134,7 @@ void checkMap(const reachability::ReachabilityMap& map, const collision::Collisi
       std::abs(res - wanted.resolution) > 1e-9 * std::max(1.0, wanted.resolution)) {
     differs("resolution", fmtNum(res), fmtNum(wanted.resolution));
   }
-  if (given("directions") &&
-      map.directions().size() != wanted.directions) {
+  if (given("directions") && map.directions().size() != wanted.directions) {
     differs("directions", std::to_string(map.directions().size()),
             std::to_string(wanted.directions));
   }

@@ -57,8 +57,8 @@ struct BoundResult {
 /// any work, so the CLI can fail fast).
 void checkBoundSettings(const BoundSettings& settings);
 
-/// Hash of the values in @p config of the rows of @p table the verified relation depends on (affectsRelation:
-/// every row of sections "", "task", "reachability" and the algorithm rows marked
+/// Hash of the values in @p config of the rows of @p table the verified relation depends on
+/// (affectsRelation: every row of sections "", "task", "reachability" and the algorithm rows marked
 /// `verification`), each by its key and value. A new such row changes the key by itself.
 std::uint64_t relationSettingsKey(const PlannerConfig& config,
                                   const std::vector<const SettingRow*>& table = allSettings());
