@@ -12,7 +12,7 @@ pipeline::Problem problemOf(const Scenario& s) {
   pr.poses = s.explicit_poses;
   pr.regions = s.regions;
   pr.map_file = s.map_path;
-  pr.given_keys.insert(s.given.begin(), s.given.end());
+  pr.given_keys = s.given;
   pr.source = s.file.string();
   return pr;
 }

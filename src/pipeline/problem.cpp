@@ -111,8 +111,8 @@ PreparedWorld prepareWorld(std::shared_ptr<const robot::RobotModel> robot,
 }
 
 void checkMap(const reachability::ReachabilityMap& map, const collision::CollisionModel& collision,
-              const MapConfig& wanted, const std::set<std::string>& given_keys,
-              const std::string& file, const std::string& source) {
+              const MapConfig& wanted, const GivenKeys& given_keys, const std::string& file,
+              const std::string& source) {
   const reachability::MapMetadata& meta = map.metadata();
   const robot::RobotModel& robot = collision.robot();
   if (meta.robot_hash != robot.hash()) {

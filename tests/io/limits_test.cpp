@@ -8,7 +8,9 @@
 
 #include <cstdlib>
 #include <string>
+#include <utility>
 
+#include "../support/parse_errors.hpp"
 #include "../support/temp_dir.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/io/robot_config.hpp"
@@ -24,17 +26,10 @@ using ::testing::Not;
 
 template <typename F>
 std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return placecover::testing::parseErrorOf(std::forward<F>(f));
 }
 
-std::string humanoid() {
-  return std::string(PLACECOVER_SOURCE_DIR) + "/robots/humanoid/robot.yaml";
-}
+std::string humanoid() { return placecover::testing::humanoidRobotYaml(); }
 
 // A valid scenario with @p placements (the inside of `placements: {...}`) and @p extra keys.
 std::string scenario(const std::string& placements = "poses: [[0, -0.75, 0]]",

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
+#include "../support/parse_errors.hpp"
 #include "../support/temp_dir.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/core/limits.hpp"
@@ -21,17 +23,10 @@ using ::testing::HasSubstr;
 
 template <typename F>
 std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return placecover::testing::parseErrorOf(std::forward<F>(f));
 }
 
-std::string humanoid() {
-  return std::string(PLACECOVER_SOURCE_DIR) + "/robots/humanoid/robot.yaml";
-}
+std::string humanoid() { return placecover::testing::humanoidRobotYaml(); }
 
 // A valid scenario with @p environment (a YAML list), @p targets and @p placements.
 std::string scenario(const std::string& environment,

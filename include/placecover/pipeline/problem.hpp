@@ -46,7 +46,7 @@ struct Problem {
   std::shared_ptr<const reachability::ReachabilityMap> map;
   std::filesystem::path map_file;
   /// Dotted setting keys the user set explicitly (e.g. "reachability.resolution").
-  std::set<std::string> given_keys;
+  GivenKeys given_keys;
   /// The file the problem and its settings came from ("" for none): errors about the problem
   /// (no valid candidate pose, a map that does not match) name it.
   std::string source;
@@ -119,8 +119,8 @@ void attachMap(PreparedWorld& world, const Problem& problem, const MapConfig& ma
 /// @p source the settings' file.
 /// @throws ParseError (file) or InvalidArgument (no file) naming what differs
 void checkMap(const reachability::ReachabilityMap& map, const collision::CollisionModel& collision,
-              const MapConfig& wanted, const std::set<std::string>& given_keys,
-              const std::string& file, const std::string& source);
+              const MapConfig& wanted, const GivenKeys& given_keys, const std::string& file,
+              const std::string& source);
 
 /// The candidate poses of @p problem: its poses, then its grids' poses.
 std::vector<Eigen::Isometry3d> candidatePoses(const Problem& problem);
