@@ -36,3 +36,5 @@ stability_margin: 0.05
 # acm: sampled (the default): on top of the SRDF pairs, the 10 pairs never seen colliding in 5000
 # samples are not checked (base-mounted sensors, torso vs upper arm, ...; README.md lists them).
 # tests/placement/fetch_table_test.cpp re-checks the planned trajectories with every pair.
+# Velocity and acceleration limits: the Fetch MoveIt config's joint_limits.yaml values (README.md).
+joint_limits: joint_limits.yaml

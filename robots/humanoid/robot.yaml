@@ -20,3 +20,14 @@ transport: {hip_yaw: 0.0, shoulder_1_r: 0.0, shoulder_2_r: 0.0, upperarm_r: 0.0,
 # Platform footprint = x/y extent of the platform's convex collision hull (CCW, m).
 support_polygon: [[-0.34, -0.333], [0.34, -0.333], [0.34, 0.349], [-0.34, 0.349]]
 stability_margin: 0.05
+# Velocities: the URDF's 1 rad/s. Accelerations: hip 10 rad/s^2 (ArmarIII.xml MaxAcceleration),
+# arm 2 rad/s^2 assumed (no source); see README.md.
+joint_limits:
+  hip_yaw: {has_acceleration_limits: true, max_acceleration: 10.0}
+  shoulder_1_r: {has_acceleration_limits: true, max_acceleration: 2.0}
+  shoulder_2_r: {has_acceleration_limits: true, max_acceleration: 2.0}
+  upperarm_r: {has_acceleration_limits: true, max_acceleration: 2.0}
+  elbow_r: {has_acceleration_limits: true, max_acceleration: 2.0}
+  underarm_r: {has_acceleration_limits: true, max_acceleration: 2.0}
+  wrist_1_r: {has_acceleration_limits: true, max_acceleration: 2.0}
+  wrist_2_r: {has_acceleration_limits: true, max_acceleration: 2.0}

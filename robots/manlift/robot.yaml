@@ -28,3 +28,14 @@ support_polygon: [[-4.6, -2.2], [2.7, -2.2], [2.7, 2.2], [-4.6, 2.2]]
 stability_margin: 0.4
 # Rated basket load: two people with tools and paint.
 payload: {mass: 250.0, link: basket, xyz: [0.45, 0.0, 0.9]}
+# Velocities: the URDF's estimates. Accelerations: estimates, about 2-3 s to full speed like a
+# hydraulic boom's valve ramps. The levelling cylinder's 0.1 rad/s^2 holds through its coupling
+# (jib_luff is limited to 0.1 / 2 = 0.05 rad/s^2); see README.md.
+joint_limits:
+  turret_yaw: {has_acceleration_limits: true, max_acceleration: 0.1}
+  boom_luff: {has_acceleration_limits: true, max_acceleration: 0.05}
+  telescope: {has_acceleration_limits: true, max_acceleration: 0.15}
+  telescope_2: {has_acceleration_limits: true, max_acceleration: 0.15}
+  jib_luff: {has_acceleration_limits: true, max_acceleration: 0.075}
+  basket_level: {has_acceleration_limits: true, max_acceleration: 0.1}
+  basket_yaw: {has_acceleration_limits: true, max_acceleration: 0.15}

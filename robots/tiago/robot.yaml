@@ -24,3 +24,14 @@ transport: {torso_lift_joint: 0.15, arm_1_joint: 0.20, arm_2_joint: -1.34, arm_3
 support_polygon: [[0.1535, -0.102], [0.1535, 0.102], [0.0, 0.2022], [-0.1895, 0.102],
                   [-0.1895, -0.102], [0.0, -0.2022]]
 stability_margin: 0.03
+# Velocities: the URDF's (PAL's MoveIt config has the same). Accelerations: assumed (PAL's MoveIt
+# config gives none), below Fetch's published values for a comparable arm; see README.md.
+joint_limits:
+  torso_lift_joint: {has_acceleration_limits: true, max_acceleration: 0.1}
+  arm_1_joint: {has_acceleration_limits: true, max_acceleration: 1.0}
+  arm_2_joint: {has_acceleration_limits: true, max_acceleration: 1.0}
+  arm_3_joint: {has_acceleration_limits: true, max_acceleration: 1.0}
+  arm_4_joint: {has_acceleration_limits: true, max_acceleration: 1.0}
+  arm_5_joint: {has_acceleration_limits: true, max_acceleration: 1.0}
+  arm_6_joint: {has_acceleration_limits: true, max_acceleration: 1.0}
+  arm_7_joint: {has_acceleration_limits: true, max_acceleration: 1.0}

@@ -1,5 +1,8 @@
 #include "placecover/io/robot_config.hpp"
 
+#include <algorithm>
+#include <sstream>
+
 #include "placecover/core/error.hpp"
 #include "placecover/core/log.hpp"
 #include "placecover/geometry/se3.hpp"
@@ -16,6 +19,91 @@ constexpr NumberRange kJointValueRange{-limits::kMaxJointLimit, limits::kMaxJoin
 constexpr NumberRange kMassRange{0.0, limits::kMaxMass, false, "kg"};
 // The stability margin (m): [0, limits::kMaxLength].
 constexpr NumberRange kMarginRange{0.0, limits::kMaxLength, false, "m"};
+// Joint limits of `joint_limits` (docs/limits.md) and the scale factors.
+constexpr NumberRange kVelocityRange{0.0, limits::kMaxJointVelocity, true, "rad/s or m/s"};
+constexpr NumberRange kAccelerationRange{0.0, limits::kMaxJointAcceleration, true,
+                                         "rad/s^2 or m/s^2"};
+constexpr NumberRange kJerkRange{0.0, limits::kMaxJointJerk, true, "rad/s^3 or m/s^3"};
+constexpr NumberRange kScaleRange{0.0, 1.0, true, ""};
+
+constexpr const char* kVelocityFactor = "default_velocity_scaling_factor";
+constexpr const char* kAccelerationFactor = "default_acceleration_scaling_factor";
+
+// One limit of a MoveIt joint_limits entry: `max_KIND` when `has_KIND_limits` is true (or absent
+// while `max_KIND` is given), else 0 (none; the value, often 0, must still be a number).
+double limitValue(const YamlNode& entry, const std::string& kind, const NumberRange& range) {
+  const std::string has = "has_" + kind + "_limits";
+  const std::string max = "max_" + kind;
+  const bool given = entry.has(has) ? entry[has].asBool() : entry.has(max);
+  if (!given) {
+    if (entry.has(max)) entry[max].asDouble();
+    return 0.0;
+  }
+  if (!entry.has(max)) entry.fail("'" + has + "' is true but '" + max + "' is missing");
+  return entry[max].asDoubleIn(range);
+}
+
+// `joint_limits` in MoveIt's joint_limits.yaml format (per joint: has_velocity_limits,
+// max_velocity, has_acceleration_limits, max_acceleration, ...; docs/robot-config.md).
+void readJointLimits(const YamlNode& limits, robot::RobotDescription& d) {
+  if (!limits.isMap()) limits.fail("expected a mapping of joint name to its limits");
+  for (const auto& name : limits.keys()) {
+    const YamlNode entry = limits[name];
+    const auto it = std::find_if(d.joints.begin(), d.joints.end(),
+                                 [&](const robot::Joint& j) { return j.name == name; });
+    if (it == d.joints.end()) entry.fail("unknown joint '" + name + "' (not in the URDF)");
+    if (it->type == robot::JointType::kFixed) entry.fail("joint '" + name + "' is fixed");
+    if (!entry.isMap()) entry.fail("expected a mapping of MoveIt joint limit keys");
+    entry.allowOnly({"has_velocity_limits", "max_velocity", "has_acceleration_limits",
+                     "max_acceleration", "has_deceleration_limits", "max_deceleration",
+                     "has_jerk_limits", "max_jerk", "has_position_limits", "min_position",
+                     "max_position", "has_effort_limits", "max_effort", "angle_wraps",
+                     "has_soft_limits", "k_position", "k_velocity", "soft_lower_limit",
+                     "soft_upper_limit"});
+    const double v = limitValue(entry, "velocity", kVelocityRange);
+    if (v > 0.0 && (it->max_velocity <= 0.0 || v < it->max_velocity)) {
+      it->max_velocity = v;
+    } else if (v > it->max_velocity) {
+      std::ostringstream msg;
+      msg << "max_velocity " << v << " is above the URDF's " << it->max_velocity
+          << ": the URDF's (the lower) is used";
+      entry["max_velocity"].warn(msg.str());
+    }
+    const double a = limitValue(entry, "acceleration", kAccelerationRange);
+    const double dec = limitValue(entry, "deceleration", kAccelerationRange);
+    it->max_acceleration = a > 0.0 && dec > 0.0 ? std::min(a, dec) : std::max(a, dec);
+    it->max_jerk = limitValue(entry, "jerk", kJerkRange);
+  }
+}
+
+// `joint_limits` (a MoveIt joint_limits.yaml file, or its content inline), the MoveIt default
+// scaling factors and `velocity_scale` / `acceleration_scale`.
+void readLimits(const YamlNode& root, robot::RobotDescription& d) {
+  double velocity_factor = root.getDoubleIn(kVelocityFactor, 1.0, kScaleRange);
+  double acceleration_factor = root.getDoubleIn(kAccelerationFactor, 1.0, kScaleRange);
+  if (root.has("joint_limits")) {
+    const YamlNode jl = root["joint_limits"];
+    if (jl.raw().IsScalar()) {
+      const auto file = root.dir() / jl.asString();
+      for (const char* key : {kVelocityFactor, kAccelerationFactor}) {
+        if (root.has(key)) {
+          root[key].fail("given here while joint_limits names a file: set it in " + file.string() +
+                         " (or use velocity_scale / acceleration_scale)");
+        }
+      }
+      const YamlNode doc = YamlNode::loadFile(file);
+      doc.allowOnly({"joint_limits", kVelocityFactor, kAccelerationFactor});
+      velocity_factor = doc.getDoubleIn(kVelocityFactor, 1.0, kScaleRange);
+      acceleration_factor = doc.getDoubleIn(kAccelerationFactor, 1.0, kScaleRange);
+      readJointLimits(doc["joint_limits"], d);
+    } else {
+      readJointLimits(jl, d);
+    }
+  }
+  d.velocity_scale = velocity_factor * root.getDoubleIn("velocity_scale", 1.0, kScaleRange);
+  d.acceleration_scale =
+      acceleration_factor * root.getDoubleIn("acceleration_scale", 1.0, kScaleRange);
+}
 
 std::vector<std::pair<std::string, double>> readJointValues(const YamlNode& n) {
   std::vector<std::pair<std::string, double>> out;
@@ -92,7 +180,8 @@ std::shared_ptr<const robot::RobotModel> loadRobotConfig(const std::filesystem::
   const YamlNode root = YamlNode::loadFile(path);
   root.allowOnly({"name", "urdf", "srdf", "package_roots", "base_link", "tool", "planning_joints",
                   "locked_joints", "couplings", "transport", "support_polygon", "stability_margin",
-                  "payload", "acm"});
+                  "payload", "acm", "joint_limits", "velocity_scale", "acceleration_scale",
+                  kVelocityFactor, kAccelerationFactor});
   const auto dir = root.dir();
   robot::UrdfOptions options;
   if (root.has("package_roots")) {
@@ -164,6 +253,7 @@ std::shared_ptr<const robot::RobotModel> loadRobotConfig(const std::filesystem::
     root["acm"].fail("unknown name '" + acm + "' (expected sampled | conservative)");
   }
   d.acm_mode = acm == "conservative" ? robot::AcmMode::kConservative : robot::AcmMode::kSampled;
+  readLimits(root, d);
   auto model = std::make_shared<const robot::RobotModel>(std::move(d));
   warnAboutModel(*model, path.string());
   return model;

@@ -9,6 +9,7 @@
 #include "placecover/core/rng.hpp"
 #include "placecover/core/timer.hpp"
 #include "placecover/geometry/surface_sampling.hpp"
+#include "placecover/motion/time_parameterization.hpp"
 #include "placecover/pipeline/registry.hpp"
 #include "placecover/placement/candidates.hpp"
 #include "placecover/placement/verified_planner.hpp"
@@ -100,6 +101,13 @@ PreparedWorld prepareWorld(std::shared_ptr<const robot::RobotModel> robot,
   if (!robot) throw InvalidArgument("prepareWorld: expected a robot, got none");
   PreparedWorld w;
   w.robot = std::move(robot);
+  try {
+    // Before any work: a planning joint without a velocity or acceleration limit cannot be timed.
+    w.timing_limits = motion::limitsOf(*w.robot);
+  } catch (const InvalidArgument& e) {
+    if (w.robot->source().empty()) throw;
+    throw ParseError(w.robot->source(), e.what());
+  }
   w.environment_hash = environmentHash(environment);
   w.task = task;
   collision::CollisionSettings cs;

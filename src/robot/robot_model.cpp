@@ -363,6 +363,12 @@ void RobotModel::resolveMisc(const RobotDescription& d) {
   }
   margin_ = d.stability_margin;
   acm_mode_ = d.acm_mode;
+  const auto scale = [this](double v, const char* what) {
+    if (!(v > 0.0 && v <= 1.0)) fail(std::string(what) + " must be in (0, 1], got " + fmtNum(v));
+    return v;
+  };
+  velocity_scale_ = scale(d.velocity_scale, "velocity scale");
+  acceleration_scale_ = scale(d.acceleration_scale, "acceleration scale");
   if (!std::isfinite(d.payload_mass) || d.payload_mass < 0) {
     fail("payload mass must be >= 0, got " + fmtNum(d.payload_mass));
   }

@@ -41,6 +41,13 @@ inline constexpr double kMinResolution = 1e-3;
 inline constexpr double kMinCheckStep = 1e-4;
 /// Largest magnitude of a URDF joint limit (rad or m).
 inline constexpr double kMaxJointLimit = 1e4;
+/// Largest joint velocity limit (rad/s or m/s): URDF `<limit velocity>`, robot config
+/// `joint_limits` max_velocity. 10^4 rad/s is 95 000 rpm, far above any actuator.
+inline constexpr double kMaxJointVelocity = 1e4;
+/// Largest joint acceleration limit (rad/s^2 or m/s^2), robot config `joint_limits`.
+inline constexpr double kMaxJointAcceleration = 1e6;
+/// Largest joint jerk limit (rad/s^3 or m/s^3), robot config `joint_limits`.
+inline constexpr double kMaxJointJerk = 1e8;
 /// Largest clearance (task.clearance, task.tool_clearance, an environment item's clearance), m:
 /// the robot geometry is padded by it.
 inline constexpr double kMaxClearance = 10.0;

@@ -14,6 +14,7 @@
 #include "placecover/constraints/state_validator.hpp"
 #include "placecover/coverage/coverage_types.hpp"
 #include "placecover/geometry/mesh.hpp"
+#include "placecover/motion/time_parameterization.hpp"
 #include "placecover/pipeline/config.hpp"
 #include "placecover/placement/candidates.hpp"
 #include "placecover/placement/combined_planner.hpp"
@@ -70,6 +71,8 @@ struct PreparedWorld {
   std::shared_ptr<const collision::CollisionModel> collision;
   std::shared_ptr<const constraints::StateValidator> validator;
   std::shared_ptr<const reachability::ReachabilityMap> map;
+  /// The planning joints' velocity and acceleration limits (motion::limitsOf), scaled.
+  motion::TimingLimits timing_limits;
   /// Hash of the environment meshes and their clearances (the relation cache's key).
   std::uint64_t environment_hash = 0;
   coverage::TaskSettings task;  ///< the clearances the collision model is padded for
@@ -102,7 +105,10 @@ collision::PaddingSettings paddingOf(const coverage::TaskSettings& task);
 bool sameWorldTask(const coverage::TaskSettings& a, const coverage::TaskSettings& b);
 
 /// Builds the collision model (padded by @p task's clearances, paddingOf) and the state
-/// validator. The map stays unset (attachMap). @throws InvalidArgument for a missing robot.
+/// validator, after motion::limitsOf. The map stays unset (attachMap).
+/// @throws InvalidArgument for a missing robot; ParseError naming the robot config (or
+/// InvalidArgument for a robot built in code) and the first planning joint without a usable
+/// velocity or acceleration limit.
 PreparedWorld prepareWorld(std::shared_ptr<const robot::RobotModel> robot,
                            std::vector<collision::EnvironmentMesh> environment,
                            const coverage::TaskSettings& task);

@@ -63,7 +63,11 @@ struct Joint {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         ///< unit axis in the joint frame
   double lower = 0.0;                                      ///< rad or m (continuous: -pi)
   double upper = 0.0;                                      ///< rad or m (continuous: +pi)
-  double max_velocity = 0.0;                               ///< rad/s or m/s, 0 when unknown
+  /// rad/s or m/s, 0 when unknown: the URDF `<limit velocity>`, or the robot config's
+  /// `joint_limits` velocity where that is lower (unscaled; motion::limitsOf scales it)
+  double max_velocity = 0.0;
+  double max_acceleration = 0.0;  ///< rad/s^2 or m/s^2 (robot config `joint_limits`), 0: none
+  double max_jerk = 0.0;          ///< rad/s^3 or m/s^3 (robot config `joint_limits`), 0: none
   int dof = -1;  ///< index into the full joint vector (non-fixed joints only), else -1
   /// URDF mimic: value = multiplier * value(mimic_joint) + offset (resolved by the model).
   std::string mimic_joint;
@@ -114,7 +118,11 @@ struct RobotDescription {
   std::string payload_link;
   Eigen::Vector3d payload_p_LC = Eigen::Vector3d::Zero();
   AcmMode acm_mode = AcmMode::kSampled;  ///< how the ACM is built (robot config `acm`)
-  std::string source;                    ///< file the description came from, for error messages
+  /// Factors in (0, 1] on every joint's velocity / acceleration limit (robot config
+  /// `velocity_scale` x `default_velocity_scaling_factor`, the same for acceleration).
+  double velocity_scale = 1.0;
+  double acceleration_scale = 1.0;
+  std::string source;  ///< file the description came from, for error messages
 };
 
 /// Immutable, shareable robot model. Link order is topological (parent before child); the
@@ -183,6 +191,9 @@ class RobotModel {
   const std::string& source() const { return source_; }
   /// How the collision model builds the allowed-collision matrix.
   AcmMode acmMode() const { return acm_mode_; }
+  /// Factors in (0, 1] on the joints' velocity and acceleration limits (motion::limitsOf).
+  double velocityScale() const { return velocity_scale_; }
+  double accelerationScale() const { return acceleration_scale_; }
 
   /// Stable hash of everything the kinematics and geometry depend on: tree, origins, axes,
   /// limits, planning joints, locked values, couplings, tool frame, collision shapes (for a mesh:
@@ -213,6 +224,8 @@ class RobotModel {
   Payload payload_;
   double total_mass_ = 0.0;
   AcmMode acm_mode_ = AcmMode::kSampled;
+  double velocity_scale_ = 1.0;
+  double acceleration_scale_ = 1.0;
   std::uint64_t hash_ = 0;
 };
 
