@@ -1,3 +1,3 @@
 placecover_add_layer(motion
-  SOURCES edge_planner.cpp ompl_glue.cpp path.cpp shortcut.cpp
+  SOURCES edge_planner.cpp ompl_glue.cpp path.cpp shortcut.cpp time_parameterization.cpp
   DEPS placecover::constraints placecover::robot placecover::core ompl::ompl Eigen3::Eigen)
