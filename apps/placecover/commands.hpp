@@ -29,4 +29,7 @@ void addPlanCommand(CLI::App& app, int& exit_code);
 /// Adds `report DIR/solution.json|DIR/summary.json [--out FILE]`.
 void addReportCommand(CLI::App& app, int& exit_code);
 
+/// Adds `export DIR/solution.json --format joint_trajectory|csv [--dt S] [--out FILE]`.
+void addExportCommand(CLI::App& app, int& exit_code);
+
 }  // namespace placecover::app

@@ -41,6 +41,7 @@ int run(int argc, char** argv) {
   addReachmapCommands(app, exit_code);
   addPlanCommand(app, exit_code);
   addReportCommand(app, exit_code);
+  addExportCommand(app, exit_code);
   addEvaluateCommand(app, exit_code);
   addBoundCommand(app, exit_code);
   std::string expected;

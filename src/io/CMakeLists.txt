@@ -6,7 +6,7 @@ placecover_add_layer(io
   DEPS placecover::robot yaml-cpp)
 placecover_add_layer(io_plan
   SOURCES scenario.cpp scenario_run.cpp config_json.cpp solution_json.cpp report.cpp report_json.cpp
-          report_robot.cpp evaluation.cpp bound.cpp
+          report_robot.cpp evaluation.cpp bound.cpp trajectory_export.cpp
   DEPS placecover::io placecover::pipeline placecover::placement placecover::collision
        nlohmann_json::nlohmann_json
   PRIVATE_DEPS PkgConfig::TINYXML2)

@@ -16,6 +16,7 @@ namespace placecover::io {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using report_detail::JsonReader;
+using report_detail::readJsonFile;
 using report_detail::rounded;
 
 namespace {
@@ -291,19 +292,6 @@ json seriesFromSolution(const json& placements) {
   }
   return {{"fig7", {{"k", k}, {"mean", mean}, {"std", nullptr}, {"runs", 1}}},
           {"fig8", {{"points", points}, {"runs", 1}}}};
-}
-
-json readJsonFile(const fs::path& path) {
-  const std::string text = limits::readInputFile(path, limits::kMaxTextFileBytes);
-  try {
-    return json::parse(text);
-  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e4000
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    for (auto& c : what) c = c == '\n' ? ' ' : c;
-    throw ParseError(path.string(), "malformed JSON: " + what);
-  }
 }
 
 json evaluationData(const json& summary, const fs::path& file, const ReportOptions& opt) {

@@ -33,6 +33,10 @@ class JsonReader {
   std::string file_, path_;
 };
 
+/// The JSON document of @p path (a regular file of at most limits::kMaxTextFileBytes).
+/// @throws ParseError naming the file: missing, not a regular file, too large, "malformed JSON"
+nlohmann::json readJsonFile(const std::filesystem::path& path);
+
 /// Rounds @p v to a multiple of @p step (shorter JSON; positions to 10 um, times to 0.1 ms).
 double rounded(double v, double step = 1e-5);
 

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "placecover/core/error.hpp"
+#include "placecover/core/limits.hpp"
 #include "placecover/io/report.hpp"
 #include "report_internal.hpp"
 
@@ -56,6 +57,19 @@ std::vector<double> JsonReader::numbers() const {
 void JsonReader::fail(const std::string& what) const {
   throw ParseError(file_,
                    (path_.empty() ? std::string("document") : "key '" + path_ + "'") + ": " + what);
+}
+
+json readJsonFile(const std::filesystem::path& path) {
+  const std::string text = limits::readInputFile(path, limits::kMaxTextFileBytes);
+  try {
+    return json::parse(text);
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e4000
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    for (auto& c : what) c = c == '\n' ? ' ' : c;
+    throw ParseError(path.string(), "malformed JSON: " + what);
+  }
 }
 
 double rounded(double v, double step) {

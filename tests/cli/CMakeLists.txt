@@ -7,6 +7,11 @@ add_test(NAME cli.signals COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals_test.
 # The input-limits policy (docs/limits.md): bad input of every kind exits 2 in bounded time.
 add_test(NAME cli.limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/limits_test.sh
                                  $<TARGET_FILE:placecover> ${PROJECT_SOURCE_DIR})
+# `placecover export`: the JointTrajectory export of every bundled scenario (small copies) passes a
+# re-implementation of joint_trajectory_controller's acceptance rules; CSV; bad input.
+add_test(NAME cli.export COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_test.sh
+                                 $<TARGET_FILE:placecover> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.export PROPERTIES SKIP_RETURN_CODE 77)
 # robots/tiago + scenarios/tiago_hood load, `robot check` is clean and a small copy plans in both
 # modes (skipped without the TIAGo model in ../shared/models or PLACECOVER_MODELS_DIR).
 add_test(NAME cli.tiago_hood COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiago_hood_test.sh

@@ -48,6 +48,11 @@ inline constexpr double kMaxJointVelocity = 1e4;
 inline constexpr double kMaxJointAcceleration = 1e6;
 /// Largest joint jerk limit (rad/s^3 or m/s^3), robot config `joint_limits`.
 inline constexpr double kMaxJointJerk = 1e8;
+/// Smallest and largest sampling step of `placecover export --dt` and `pc.export` (s).
+inline constexpr double kMinExportStep = 1e-4;
+inline constexpr double kMaxExportStep = 10.0;
+/// Most samples of one exported trajectory (duration / step + 2): about 1 GB of YAML.
+inline constexpr double kMaxExportSamples = 1e7;
 /// Largest clearance (task.clearance, task.tool_clearance, an environment item's clearance), m:
 /// the robot geometry is padded by it.
 inline constexpr double kMaxClearance = 10.0;

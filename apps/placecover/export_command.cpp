@@ -1,0 +1,89 @@
+// `placecover export DIR/solution.json --format joint_trajectory|csv [--dt S] [--out FILE]
+// [--encoding yaml|json]` (docs/export.md).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "cli_checks.hpp"
+#include "commands.hpp"
+#include "placecover/core/atomic_file.hpp"
+#include "placecover/core/error.hpp"
+#include "placecover/core/limits.hpp"
+#include "placecover/io/trajectory_export.hpp"
+
+namespace placecover::app {
+
+namespace {
+struct ExportOptions {
+  std::string input;
+  std::string format;
+  std::string encoding;
+  double dt = 0.01;
+  std::string out;
+};
+
+// joint_trajectory's encoding: --encoding, else the --out extension, else YAML (stdout).
+io::ExportFormat formatOf(const ExportOptions& o) {
+  if (o.format == "csv") {
+    if (!o.encoding.empty())
+      throw InvalidArgument("--encoding: only for --format joint_trajectory");
+    return io::ExportFormat::kCsv;
+  }
+  std::string enc = o.encoding;
+  if (enc.empty() && !o.out.empty()) {
+    const std::string ext = std::filesystem::path(o.out).extension().string();
+    if (ext == ".json") {
+      enc = "json";
+    } else if (ext == ".yaml" || ext == ".yml") {
+      enc = "yaml";
+    } else {
+      throw InvalidArgument("--out: cannot tell the encoding from '" + o.out +
+                            "' (use a .yaml, .yml or .json name, or --encoding yaml|json)");
+    }
+  }
+  return enc == "json" ? io::ExportFormat::kJointTrajectoryJson
+                       : io::ExportFormat::kJointTrajectoryYaml;
+}
+}  // namespace
+
+void addExportCommand(CLI::App& app, int& exit_code) {
+  auto opts = std::make_shared<ExportOptions>();
+  auto* cmd = app.add_subcommand(
+      "export",
+      "write the timed trajectories of a solution for a controller (JointTrajectory "
+      "YAML/JSON or CSV)");
+  cmd->add_option("SOLUTION", opts->input, "solution.json of `plan`")->required();
+  cmd->add_option("--format", opts->format, "joint_trajectory | csv")
+      ->required()
+      ->check(CLI::IsMember({"joint_trajectory", "csv"}));
+  cmd->add_option("--encoding", opts->encoding,
+                  "yaml | json for joint_trajectory (default: by the --out extension, else yaml)")
+      ->check(CLI::IsMember({"yaml", "json"}));
+  cmd->add_option("--dt", opts->dt, "sampling step (s, default 0.01); the exact end is added")
+      ->check(
+          numberIn(limits::kMinExportStep, limits::kMaxExportStep, false, "a sampling step", "s"));
+  cmd->add_option("--out", opts->out, "output file (default: stdout)");
+  cmd->callback([opts, &exit_code] {
+    const io::ExportFormat format = formatOf(*opts);
+    if (!opts->out.empty()) checkReplaceable(opts->out);  // before the work, not after it
+    const io::StoredSolution stored = io::readStoredSolution(opts->input);
+    std::vector<pipeline::SampledTrajectory> sampled;
+    try {
+      sampled = pipeline::sampleStoredTrajectories(stored.partials, opts->dt);
+    } catch (const InvalidArgument& e) {
+      throw ParseError(opts->input, e.what());
+    }
+    const std::string text = io::formatTrajectories(stored.joint_names, sampled, format);
+    if (opts->out.empty()) {
+      std::fwrite(text.data(), 1, text.size(), stdout);
+    } else {
+      writeFileAtomic(opts->out, text);
+      std::fprintf(stderr, "wrote %s (%zu partial solutions)\n", opts->out.c_str(), sampled.size());
+    }
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace placecover::app

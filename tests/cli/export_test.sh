@@ -1,0 +1,139 @@
+#!/usr/bin/env bash
+# `placecover export` (docs/export.md): the joint_trajectory export (YAML and JSON) of a small copy
+# of every bundled scenario passes a re-implementation of ros2_control's
+# joint_trajectory_controller acceptance rules (jtc_check.py), the CSV has one row per sample,
+# and bad input is a one-line error with exit 2 that writes nothing.
+# Scenarios whose robot lives in the shared models folder are left out without it.
+# Usage: export_test.sh PLACECOVER_BINARY SOURCE_DIR
+# shellcheck source-path=SCRIPTDIR source=common.sh
+. "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
+here=$(dirname "${BASH_SOURCE[0]}")
+models=${PLACECOVER_MODELS_DIR:-$src/../shared/models}
+
+# expect CODE TEXT -- CMD...: CMD exits CODE and its stderr (one line) contains TEXT.
+expect() {
+  local code=$1 text=$2
+  shift 3
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local rc=$?
+  if [ "$rc" -eq "$code" ] && grep -qF -- "$text" "$tmp/err" && [ "$(wc -l <"$tmp/err")" -le 1 ]; then
+    pass
+  else
+    fail "$* exited $rc (expected $code with '$text'): $(cat "$tmp/err")"
+  fi
+}
+
+# check WHAT -- CMD...: CMD succeeds.
+check() {
+  local what=$1
+  shift 2
+  if "$@"; then pass; else fail "$what"; fi
+}
+
+# small SCENARIO: a copy with few target points and placements and a coarse map, paths absolute.
+small() {
+  python3 - "$src/scenarios/$1/scenario.yaml" "$tmp/$1.yaml" <<'PY'
+import os, sys, yaml
+src, dst = sys.argv[1:]
+base = os.path.dirname(os.path.abspath(src))
+s = yaml.safe_load(open(src))
+def fix(o):
+    if isinstance(o, dict):
+        for k, v in o.items():
+            if k in ("mesh", "robot") and isinstance(v, str) and not os.path.isabs(v):
+                o[k] = os.path.join(base, v)
+            else:
+                fix(v)
+    elif isinstance(o, list):
+        for v in o:
+            fix(v)
+fix(s)
+a = s.setdefault("algorithm", {})
+a["target_points"] = 12
+a["max_placements"] = 2
+r = s.setdefault("reachability", {})
+r["samples"] = 20000
+r["resolution"] = max(r.get("resolution", 0.1), 0.1)
+yaml.safe_dump(s, open(dst, "w"))
+PY
+}
+
+for scenario in small_humanoid humanoid_conveyor manlift_facade fetch_table tiago_hood; do
+  case $scenario in
+    fetch_table) [ -f "$models/fetch/fetch.urdf" ] || continue ;;
+    tiago_hood) [ -f "$models/tiago/tiago_no_hand.urdf" ] || continue ;;
+  esac
+  small "$scenario"
+  out="$tmp/plan_$scenario"
+  if ! "$bin" plan "$tmp/$scenario.yaml" --out "$out" >"$tmp/plan.log" 2>&1; then
+    fail "plan $scenario (small copy): $(tail -3 "$tmp/plan.log")"
+    continue
+  fi
+  if ! grep -q '"timing"' "$out/solution.json"; then
+    echo "SKIPPED: plan writes no trajectory.timing yet"
+    exit 77
+  fi
+  for enc in yaml json; do
+    if "$bin" export "$out/solution.json" --format joint_trajectory --out "$out/jt.$enc" \
+      >/dev/null 2>"$tmp/err" &&
+      python3 "$here/jtc_check.py" "$out/jt.$enc" "$out/solution.json" >"$tmp/check"; then
+      pass
+    else
+      fail "export $scenario ($enc): $(cat "$tmp/err" "$tmp/check")"
+    fi
+  done
+  # stdout is YAML, the same as --out x.yaml
+  "$bin" export "$out/solution.json" --format joint_trajectory >"$out/stdout.yaml" 2>/dev/null
+  check "export $scenario to stdout = the .yaml file" -- cmp -s "$out/stdout.yaml" "$out/jt.yaml"
+  # CSV: a header and one row per sample of the JSON export, times per partial increasing.
+  "$bin" export "$out/solution.json" --format csv --dt 0.05 --out "$out/t.csv" 2>/dev/null
+  "$bin" export "$out/solution.json" --format joint_trajectory --dt 0.05 --out "$out/t.json" \
+    2>/dev/null
+  if python3 - "$out/t.csv" "$out/t.json" <<'PY'; then
+import csv, json, sys
+rows = list(csv.reader(open(sys.argv[1])))
+docs = json.load(open(sys.argv[2]))
+n = len(docs[0]["joint_trajectory"]["joint_names"]) if docs else 0
+assert rows[0][:2] == ["partial", "t"] and len(rows[0]) == 2 + 3 * n, rows[0]
+assert len(rows) - 1 == sum(len(d["joint_trajectory"]["points"]) for d in docs)
+i = 1
+for d in docs:
+    for p in d["joint_trajectory"]["points"]:
+        r = rows[i]; i += 1
+        assert int(r[0]) == d["partial_index"]
+        t = p["time_from_start"]["sec"] + p["time_from_start"]["nanosec"] * 1e-9
+        assert abs(float(r[1]) - t) < 1e-9
+        assert [float(x) for x in r[2:2 + n]] == p["positions"]
+PY
+    pass
+  else
+    fail "export $scenario: CSV rows do not match the JSON samples"
+  fi
+done
+
+# Bad input: exit 2, one line naming the file and the key, nothing written.
+sol=$tmp/plan_small_humanoid/solution.json
+expect 2 "$tmp/none.json: cannot open file" -- "$bin" export "$tmp/none.json" --format csv
+printf '{"format": "placecover-solution", ' >"$tmp/bad.json"
+expect 2 "$tmp/bad.json: malformed JSON" -- "$bin" export "$tmp/bad.json" --format csv
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1]))
+del d["partial_solutions"][0]["trajectory"]["timing"]; json.dump(d, open(sys.argv[2], "w"))' \
+  "$sol" "$tmp/untimed.json"
+expect 2 "$tmp/untimed.json: key 'partial_solutions[0].trajectory': has no 'timing'" -- \
+  "$bin" export "$tmp/untimed.json" --format joint_trajectory --out "$tmp/u.yaml"
+check "a failed export writes no file" -- test ! -e "$tmp/u.yaml"
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1]))
+d["partial_solutions"][0]["trajectory"]["timing"]["duration_s"] += 1; json.dump(d, open(sys.argv[2], "w"))' \
+  "$sol" "$tmp/edited.json"
+expect 2 "$tmp/edited.json: key 'partial_solutions[0].trajectory.timing': the trajectory rebuilt" -- \
+  "$bin" export "$tmp/edited.json" --format csv
+expect 2 "--dt: expected a sampling step in [0.0001, 10] (s; docs/limits.md), got '0'" -- \
+  "$bin" export "$sol" --format csv --dt 0
+expect 2 "--dt: expected a sampling step in [0.0001, 10] (s; docs/limits.md), got 'nan'" -- \
+  "$bin" export "$sol" --format csv --dt nan
+expect 2 "--dt: expected a sampling step in [0.0001, 10] (s; docs/limits.md), got '100'" -- \
+  "$bin" export "$sol" --format csv --dt 100
+expect 2 "cannot tell the encoding from '$tmp/x.txt'" -- \
+  "$bin" export "$sol" --format joint_trajectory --out "$tmp/x.txt"
+expect 2 "--format" -- "$bin" export "$sol" --format rosbag
+finish
