@@ -101,5 +101,7 @@ py::list settingsTable();
 void bindModels(py::module_& m);
 /// Binds Problem, Solution, PartialSolution, plan() and sample_targets().
 void bindPlanning(py::module_& m);
+/// Binds export() (docs/export.md).
+void bindExport(py::module_& m);
 
 }  // namespace placecover::python

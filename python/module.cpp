@@ -569,4 +569,5 @@ PYBIND11_MODULE(placecover, m) {
   m.attr("__version__") = placecover::kVersion;
   placecover::python::bindModels(m);
   placecover::python::bindPlanning(m);
+  placecover::python::bindExport(m);
 }

@@ -24,28 +24,6 @@ struct ExportOptions {
   std::string out;
 };
 
-// joint_trajectory's encoding: --encoding, else the --out extension, else YAML (stdout).
-io::ExportFormat formatOf(const ExportOptions& o) {
-  if (o.format == "csv") {
-    if (!o.encoding.empty())
-      throw InvalidArgument("--encoding: only for --format joint_trajectory");
-    return io::ExportFormat::kCsv;
-  }
-  std::string enc = o.encoding;
-  if (enc.empty() && !o.out.empty()) {
-    const std::string ext = std::filesystem::path(o.out).extension().string();
-    if (ext == ".json") {
-      enc = "json";
-    } else if (ext == ".yaml" || ext == ".yml") {
-      enc = "yaml";
-    } else {
-      throw InvalidArgument("--out: cannot tell the encoding from '" + o.out +
-                            "' (use a .yaml, .yml or .json name, or --encoding yaml|json)");
-    }
-  }
-  return enc == "json" ? io::ExportFormat::kJointTrajectoryJson
-                       : io::ExportFormat::kJointTrajectoryYaml;
-}
 }  // namespace
 
 void addExportCommand(CLI::App& app, int& exit_code) {
@@ -66,7 +44,7 @@ void addExportCommand(CLI::App& app, int& exit_code) {
           numberIn(limits::kMinExportStep, limits::kMaxExportStep, false, "a sampling step", "s"));
   cmd->add_option("--out", opts->out, "output file (default: stdout)");
   cmd->callback([opts, &exit_code] {
-    const io::ExportFormat format = formatOf(*opts);
+    const io::ExportFormat format = io::exportFormat(opts->format, opts->encoding, opts->out);
     if (!opts->out.empty()) checkReplaceable(opts->out);  // before the work, not after it
     const io::StoredSolution stored = io::readStoredSolution(opts->input);
     std::vector<pipeline::SampledTrajectory> sampled;

@@ -198,8 +198,11 @@ std::string csv(const std::vector<std::string>& names,
 }  // namespace
 
 StoredSolution readStoredSolution(const std::filesystem::path& file) {
-  const json doc = report_detail::readJsonFile(file);
-  const JsonReader root(doc, file.string());
+  return storedSolutionOf(report_detail::readJsonFile(file), file.string());
+}
+
+StoredSolution storedSolutionOf(const json& doc, const std::string& source) {
+  const JsonReader root(doc, source);
   if (!doc.is_object() || doc.value("format", "") != "placecover-solution") {
     root.fail("not a placecover solution.json (expected \"format\": \"placecover-solution\")");
   }
@@ -212,6 +215,30 @@ StoredSolution readStoredSolution(const std::filesystem::path& file) {
     out.partials.push_back(readPartial(partials.at(i), out.joint_names.size()));
   }
   return out;
+}
+
+ExportFormat exportFormat(const std::string& format, const std::string& encoding,
+                          const std::filesystem::path& out) {
+  if (format != "joint_trajectory" && format != "csv") {
+    throw InvalidArgument("format must be joint_trajectory | csv, got '" + format + "'");
+  }
+  if (!encoding.empty() && encoding != "yaml" && encoding != "json") {
+    throw InvalidArgument("encoding must be yaml | json, got '" + encoding + "'");
+  }
+  if (format == "csv") {
+    if (!encoding.empty()) throw InvalidArgument("an encoding is only for joint_trajectory");
+    return ExportFormat::kCsv;
+  }
+  std::string enc = encoding;
+  if (enc.empty() && !out.empty()) {
+    const std::string ext = out.extension().string();
+    enc = ext == ".json" ? "json" : (ext == ".yaml" || ext == ".yml") ? "yaml" : "";
+    if (enc.empty()) {
+      throw InvalidArgument("cannot tell the encoding from '" + out.string() +
+                            "' (use a .yaml, .yml or .json name, or the encoding yaml | json)");
+    }
+  }
+  return enc == "json" ? ExportFormat::kJointTrajectoryJson : ExportFormat::kJointTrajectoryYaml;
 }
 
 std::string formatTrajectories(const std::vector<std::string>& joint_names,
