@@ -4,6 +4,7 @@
 # joint_trajectory_controller acceptance rules (jtc_check.py), the CSV has one row per sample,
 # and bad input is a one-line error with exit 2 that writes nothing.
 # Scenarios whose robot lives in the shared models folder are left out without it.
+# Also: `plan` with a robot without acceleration limits stops at once (exit 2) naming the joint.
 # Usage: export_test.sh PLACECOVER_BINARY SOURCE_DIR
 # shellcheck source-path=SCRIPTDIR source=common.sh
 . "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
@@ -58,6 +59,26 @@ yaml.safe_dump(s, open(dst, "w"))
 PY
 }
 
+# Bad input that needs no timed solution: exit 2, one line naming the file or option.
+expect 2 "$tmp/none.json: cannot open file" -- "$bin" export "$tmp/none.json" --format csv
+printf '{"format": "placecover-solution", ' >"$tmp/bad.json"
+expect 2 "$tmp/bad.json: malformed JSON" -- "$bin" export "$tmp/bad.json" --format csv
+for dt in 0 nan 100 -1; do
+  expect 2 "--dt: expected a sampling step in [0.0001, 10] (s; docs/limits.md), got '$dt'" -- \
+    "$bin" export "$tmp/bad.json" --format csv --dt "$dt"
+done
+expect 2 "cannot tell the encoding from '$tmp/x.txt'" -- \
+  "$bin" export "$tmp/bad.json" --format joint_trajectory --out "$tmp/x.txt"
+expect 2 "--format" -- "$bin" export "$tmp/bad.json" --format rosbag
+# A robot without acceleration limits: plan stops at once, naming the robot file and the joint.
+sed -e '/^joint_limits:/,$d' -e "s#^urdf: .*#urdf: $src/robots/humanoid/humanoid.urdf#" \
+  "$src/robots/humanoid/robot.yaml" >"$tmp/nolimits.yaml"
+sed "s#^robot: .*#robot: $tmp/nolimits.yaml#" "$src/scenarios/small_humanoid/scenario.yaml" \
+  >"$tmp/nolimits_scenario.yaml"
+expect 2 "$tmp/nolimits.yaml: planning joint 'hip_yaw' has no acceleration limit" -- \
+  "$bin" plan "$tmp/nolimits_scenario.yaml" --out "$tmp/nolimits_out"
+check "a plan that fails on limits writes nothing" -- test ! -e "$tmp/nolimits_out/solution.json"
+
 for scenario in small_humanoid humanoid_conveyor manlift_facade fetch_table tiago_hood; do
   case $scenario in
     fetch_table) [ -f "$models/fetch/fetch.urdf" ] || continue ;;
@@ -70,7 +91,8 @@ for scenario in small_humanoid humanoid_conveyor manlift_facade fetch_table tiag
     continue
   fi
   if ! grep -q '"timing"' "$out/solution.json"; then
-    echo "SKIPPED: plan writes no trajectory.timing yet"
+    [ "$failed" -eq 0 ] || finish
+    echo "SKIPPED: plan writes no trajectory.timing yet ($passed checks passed)"
     exit 77
   fi
   for enc in yaml json; do
@@ -111,11 +133,8 @@ PY
   fi
 done
 
-# Bad input: exit 2, one line naming the file and the key, nothing written.
+# Bad timed input: exit 2, one line naming the file and the key, nothing written.
 sol=$tmp/plan_small_humanoid/solution.json
-expect 2 "$tmp/none.json: cannot open file" -- "$bin" export "$tmp/none.json" --format csv
-printf '{"format": "placecover-solution", ' >"$tmp/bad.json"
-expect 2 "$tmp/bad.json: malformed JSON" -- "$bin" export "$tmp/bad.json" --format csv
 python3 -c 'import json, sys; d = json.load(open(sys.argv[1]))
 del d["partial_solutions"][0]["trajectory"]["timing"]; json.dump(d, open(sys.argv[2], "w"))' \
   "$sol" "$tmp/untimed.json"
@@ -127,13 +146,4 @@ d["partial_solutions"][0]["trajectory"]["timing"]["duration_s"] += 1; json.dump(
   "$sol" "$tmp/edited.json"
 expect 2 "$tmp/edited.json: key 'partial_solutions[0].trajectory.timing': the trajectory rebuilt" -- \
   "$bin" export "$tmp/edited.json" --format csv
-expect 2 "--dt: expected a sampling step in [0.0001, 10] (s; docs/limits.md), got '0'" -- \
-  "$bin" export "$sol" --format csv --dt 0
-expect 2 "--dt: expected a sampling step in [0.0001, 10] (s; docs/limits.md), got 'nan'" -- \
-  "$bin" export "$sol" --format csv --dt nan
-expect 2 "--dt: expected a sampling step in [0.0001, 10] (s; docs/limits.md), got '100'" -- \
-  "$bin" export "$sol" --format csv --dt 100
-expect 2 "cannot tell the encoding from '$tmp/x.txt'" -- \
-  "$bin" export "$sol" --format joint_trajectory --out "$tmp/x.txt"
-expect 2 "--format" -- "$bin" export "$sol" --format rosbag
 finish
