@@ -53,6 +53,8 @@ class FetchTable : public ::testing::Test {
     const std::string fetch = (models / "fetch").string() + "/";
     replaceOnce(robot, "../../../shared/models/fetch/fetch.urdf", fetch + "fetch.urdf");
     replaceOnce(robot, "../../../shared/models/fetch/fetch.srdf", fetch + "fetch.srdf");
+    replaceOnce(robot, "joint_limits: joint_limits.yaml",
+                "joint_limits: " + (kSource / "robots/fetch/joint_limits.yaml").string());
     const auto robot_file = dir_.write("robot.yaml", robot);
     std::string scenario = readText(kSource / "scenarios/fetch_table/scenario.yaml");
     replaceOnce(scenario, "robot: ../../robots/fetch/robot.yaml", "robot: " + robot_file.string());
