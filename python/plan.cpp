@@ -469,8 +469,79 @@ void bindProblem(py::module_& m) {
       });
 }
 
+/// The timed trajectory of one partial solution, sampled every dt seconds.
+struct TimingRef {
+  PartialRef part;
+  double dt = 0.01;
+  std::shared_ptr<const motion::TimedPath> path;  // rebuilt from the record (motion::retime)
+
+  const motion::TrajectoryTiming& get() const { return part.get().timing; }
+  std::vector<motion::TimedState> samples() const { return path->sampleEvery(dt); }
+};
+
+py::array_t<double> doubleArray(const std::vector<double>& v) {
+  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+Eigen::MatrixXd sampled(const TimingRef& t, Eigen::VectorXd motion::TimedState::*member) {
+  const auto s = t.samples();
+  const Eigen::Index n = t.get().limits.max_velocity.size();
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(s.size()), n);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    out.row(static_cast<Eigen::Index>(i)) = (s[i].*member).transpose();
+  }
+  return out;
+}
+
+void bindTiming(py::module_& m) {
+  py::class_<TimingRef>(m, "Timing",
+                        "The timed trajectory of a partial solution (solution.json "
+                        "trajectory.timing), sampled every `dt` seconds (t, q, qd, qdd).")
+      .def_property_readonly("method", [](const TimingRef& t) { return t.get().method; })
+      .def_property_readonly("duration_s", [](const TimingRef& t) { return t.get().duration_s; })
+      .def_property_readonly(
+          "waypoint_time_s",
+          [](const TimingRef& t) { return doubleArray(t.get().waypoint_time_s); },
+          "time at (nearest) each trajectory waypoint (s)")
+      .def_property_readonly(
+          "blend_deviation",
+          [](const TimingRef& t) { return doubleArray(t.get().blend_deviation); },
+          "blend deviation used at each waypoint (rad or m; 0: no blend)")
+      .def_property_readonly("max_velocity",
+                             [](const TimingRef& t) { return t.get().limits.max_velocity; })
+      .def_property_readonly("max_acceleration",
+                             [](const TimingRef& t) { return t.get().limits.max_acceleration; })
+      .def_readwrite("dt", &TimingRef::dt, "sampling step of t, q, qd, qdd (s, > 0)")
+      .def_property_readonly(
+          "t",
+          [](const TimingRef& t) {
+            std::vector<double> out;
+            for (const auto& s : t.samples()) out.push_back(s.t);
+            return doubleArray(out);
+          },
+          "sample times 0, dt, 2 dt, ..., duration_s (s)")
+      .def_property_readonly(
+          "q", [](const TimingRef& t) { return sampled(t, &motion::TimedState::q); },
+          "samples x dof positions")
+      .def_property_readonly(
+          "qd", [](const TimingRef& t) { return sampled(t, &motion::TimedState::qd); },
+          "samples x dof velocities")
+      .def_property_readonly(
+          "qdd", [](const TimingRef& t) { return sampled(t, &motion::TimedState::qdd); },
+          "samples x dof accelerations")
+      .def("__repr__", [](const TimingRef& t) {
+        char line[96];
+        std::snprintf(line, sizeof line, "<placecover.Timing %s %.3f s>", t.get().method.c_str(),
+                      t.get().duration_s);
+        return std::string(line);
+      });
+}
+
 void bindSolution(py::module_& m) {
   using Data = std::shared_ptr<SolutionData>;
+  bindTiming(m);
   py::class_<PartialRef>(m, "PartialSolution", "One base placement and its coverage trajectory.")
       .def_property_readonly(
           "pose_index", [](const PartialRef& p) { return p.get().pose_index; },
@@ -521,6 +592,16 @@ void bindSolution(py::module_& m) {
                              [](const PartialRef& p) { return p.get().plan.edges_solved; })
       .def_property_readonly("edges_all_pairs",
                              [](const PartialRef& p) { return p.get().plan.edges_all_pairs; })
+      .def_property_readonly(
+          "timing",
+          [](const PartialRef& p) -> std::optional<TimingRef> {
+            const auto& timing = p.get().timing;
+            if (timing.method.empty()) return std::nullopt;
+            return TimingRef{p, 0.01, motion::retime(p.get().plan.trajectory, timing)};
+          },
+          "the timed trajectory (pc.Timing; None when not timed)")
+      .def_property_readonly("execution_time_s",
+                             [](const PartialRef& p) { return p.get().timing.duration_s; })
       .def("__repr__", [](const PartialRef& p) {
         return "<placecover.PartialSolution " + std::to_string(p.index) + ": " +
                std::to_string(p.get().plan.covered.size()) + " points, " +
@@ -554,6 +635,9 @@ void bindSolution(py::module_& m) {
       .def_property_readonly("path_length_m", [](const Data& d) { return d->sol.pathLength(); })
       .def_property_readonly("interrupted", [](const Data& d) { return d->sol.interrupted; })
       .def_property_readonly("total_s", [](const Data& d) { return d->sol.total_s; })
+      .def_property_readonly(
+          "execution_time_s", [](const Data& d) { return d->sol.executionTime(); },
+          "duration of all timed trajectories (s)")
       .def_property_readonly(
           "config", [](const Data& d) { return configToDict(d->config); },
           "every resolved setting of the run")

@@ -7,8 +7,10 @@
 #include <string>
 
 #include "commands.hpp"
+#include "placecover/core/error.hpp"
 #include "placecover/core/limits.hpp"
 #include "placecover/io/report.hpp"
+#include "placecover/pipeline/timing.hpp"
 
 #ifndef PLACECOVER_VIEWER_BUNDLE
 #define PLACECOVER_VIEWER_BUNDLE "viewer/dist/bundle.js"
@@ -17,6 +19,31 @@
 namespace placecover::app {
 
 namespace {
+Eigen::VectorXd vectorOf(const nlohmann::json& a) {
+  const auto v = a.get<std::vector<double>>();
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+// The report's speed chart of one partial solution (io::ReportOptions::speed_chart).
+nlohmann::json speedChart(const std::string& file, const std::vector<Eigen::VectorXd>& waypoints,
+                          const nlohmann::json& timing) {
+  motion::TrajectoryTiming t;
+  try {
+    t.method = timing.at("method").get<std::string>();
+    t.duration_s = timing.at("duration_s").get<double>();
+    t.blend_deviation = timing.at("blend_deviation").get<std::vector<double>>();
+    t.limits.max_velocity = vectorOf(timing.at("max_velocity"));
+    t.limits.max_acceleration = vectorOf(timing.at("max_acceleration"));
+    t.limits.continuous = timing.at("continuous").get<std::vector<bool>>();
+    const pipeline::SpeedRatios r = pipeline::speedRatios(waypoints, t);
+    return {{"t", r.t}, {"ratio", r.ratio}};
+  } catch (const nlohmann::json::exception& e) {
+    throw ParseError(file, std::string("key 'trajectory.timing': ") + e.what());
+  } catch (const InvalidArgument& e) {
+    throw ParseError(file, std::string("key 'trajectory.timing': ") + e.what());
+  }
+}
+
 struct ReportCliOptions {
   std::string input;
   std::string out;
@@ -56,6 +83,10 @@ void addReportCommand(CLI::App& app, int& exit_code) {
     io::ReportOptions options;
     options.scenario = opts->scenario;
     options.warn = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+    options.speed_chart = [file = input.string()](const std::vector<Eigen::VectorXd>& waypoints,
+                                                  const nlohmann::json& timing) {
+      return speedChart(file, waypoints, timing);
+    };
     limits::checkInputFile(input, limits::kMaxTextFileBytes);  // no device, FIFO or huge file
     io::writeReport(input, out, viewerBundle(), options);
     std::error_code ec;

@@ -8,3 +8,9 @@ target_compile_definitions(bench_motion PRIVATE PLACECOVER_SOURCE_DIR="${PROJECT
 add_executable(bench_e2e e2e_runner.cpp)
 target_link_libraries(bench_e2e PRIVATE placecover::io_plan placecover_warnings)
 target_compile_definitions(bench_e2e PRIVATE PLACECOVER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Execution time of planned trajectories against the trapezoidal baseline (a plain executable
+# reading solution.json files).
+add_executable(bench_timing timing_compare.cpp)
+target_link_libraries(bench_timing PRIVATE placecover::motion nlohmann_json::nlohmann_json
+                                           placecover_warnings)

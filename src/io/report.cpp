@@ -176,11 +176,12 @@ json metricsJson(const JsonReader& m) {
        {"total", "reachability", "guard_sampling", "trajectory_planning", "tsp"}) {
     rt[key] = r[key].number();
   }
-  for (const char* key : {"map_load_or_build", "setup", "verification"}) {
+  for (const char* key : {"map_load_or_build", "setup", "verification", "timing"}) {
     if (r.has(key)) rt[key] = r[key].number();
   }
   out["runtime_s"] = rt;
-  for (const char* key : {"candidate_poses", "candidate_poses_total", "poses_considered"}) {
+  for (const char* key :
+       {"candidate_poses", "candidate_poses_total", "poses_considered", "execution_time_s"}) {
     if (m.has(key)) out[key] = m[key].number();
   }
   return out;
@@ -225,7 +226,8 @@ json candidatesJson(const JsonReader& c) {
 }
 
 json placementJson(const JsonReader& part, std::size_t k, const robot::RobotModel& model,
-                   double standoff, std::vector<int>& cover, double target_count) {
+                   double standoff, std::vector<int>& cover, double target_count,
+                   const ReportOptions& opt) {
   const Eigen::Isometry3d X_WB = readPose(part["base_pose"]);
   json guards = json::array();
   const JsonReader gs = part["guards"];
@@ -257,7 +259,11 @@ json placementJson(const JsonReader& part, std::size_t k, const robot::RobotMode
   }
   const JsonReader bp = part["base_pose"], rt = part["runtime_s"];
   const double covered_total = part["covered_total"].number();
-  json out = report_detail::motionData(model, X_WB, q, standoff);
+  std::vector<double> times;  // the timed trajectory's, for playback in real time
+  if (part["trajectory"].has("timing")) {
+    times = part["trajectory"]["timing"]["waypoint_time_s"].numbers();
+  }
+  json out = report_detail::motionData(model, X_WB, q, standoff, times);
   out.update(json{{"index", k},
                   {"pose_index", part["pose_index"].integer()},
                   {"pose",
@@ -279,6 +285,15 @@ json placementJson(const JsonReader& part, std::size_t k, const robot::RobotMode
                    {{"guard_sampling", rt["guard_sampling"].number()},
                     {"trajectory_planning", rt["trajectory_planning"].number()},
                     {"tsp", rt["tsp"].number()}}}});
+  if (part.has("execution_time_s")) out["execution_time_s"] = part["execution_time_s"].number();
+  if (opt.speed_chart && part["trajectory"].has("timing")) {
+    json chart = opt.speed_chart(q, part["trajectory"]["timing"].raw());
+    for (auto& t : chart["t"]) t = rounded(t.get<double>(), 1e-4);
+    for (auto& joint : chart["ratio"]) {
+      for (auto& r : joint) r = rounded(r.get<double>(), 1e-4);
+    }
+    out["speed"] = std::move(chart);
+  }
   return out;
 }
 
@@ -393,7 +408,8 @@ json solutionReportData(const json& solution, const fs::path& file, const Report
   const JsonReader parts = doc["partial_solutions"];
   const auto n_targets = static_cast<double>(cover.size());
   for (std::size_t k = 0; k < parts.size(); ++k) {
-    placements.push_back(placementJson(parts.at(k), k, *sc.robot, task.standoff, cover, n_targets));
+    placements.push_back(
+        placementJson(parts.at(k), k, *sc.robot, task.standoff, cover, n_targets, opt));
   }
   data["targets"]["cover"] = cover;
   data["placements"] = placements;

@@ -44,10 +44,12 @@ nlohmann::json meshData(const std::string& name, const geometry::TriangleMesh& m
 /// @throws ParseError naming the robot config or URDF when a file cannot be read
 nlohmann::json robotData(const Scenario& scenario);
 
-/// Motion of one placement: full joint waypoints, their times (s, each segment takes the time
-/// of its slowest joint at the URDF velocity limit), and the dense tool-focus polyline with the
-/// times of its vertices. @p waypoints are planning configurations.
+/// Motion of one placement: full joint waypoints, their times (s: @p waypoint_times, the timed
+/// trajectory's time at each waypoint, when it has one per waypoint; else each segment takes the
+/// time of its slowest joint at the URDF velocity limit), and the dense tool-focus polyline with
+/// the times of its vertices. @p waypoints are planning configurations.
 nlohmann::json motionData(const robot::RobotModel& model, const Eigen::Isometry3d& X_WB,
-                          const std::vector<Eigen::VectorXd>& waypoints, double standoff);
+                          const std::vector<Eigen::VectorXd>& waypoints, double standoff,
+                          const std::vector<double>& waypoint_times = {});
 
 }  // namespace placecover::io::report_detail

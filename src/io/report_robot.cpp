@@ -137,7 +137,9 @@ nlohmann::json robotData(const Scenario& scenario) {
 }
 
 nlohmann::json motionData(const robot::RobotModel& model, const Eigen::Isometry3d& X_WB,
-                          const std::vector<Eigen::VectorXd>& waypoints, double standoff) {
+                          const std::vector<Eigen::VectorXd>& waypoints, double standoff,
+                          const std::vector<double>& waypoint_times) {
+  const bool timed = waypoint_times.size() == waypoints.size();
   constexpr double kStep = 0.02;  // rad or m between tool-path samples
   constexpr int kMaxSubdivisions = 64;
   robot::RobotData data(model);
@@ -158,8 +160,12 @@ nlohmann::json motionData(const robot::RobotModel& model, const Eigen::Isometry3
     if (i > 0) {
       const Eigen::VectorXd dq = q - waypoints[i - 1];
       double dt = 0.0;
-      for (Eigen::Index j = 0; j < dq.size(); ++j) {
-        dt = std::max(dt, std::abs(dq[j]) / jointSpeed(model, static_cast<int>(j)));
+      if (timed) {
+        dt = std::max(0.0, waypoint_times[i] - waypoint_times[i - 1]);
+      } else {
+        for (Eigen::Index j = 0; j < dq.size(); ++j) {
+          dt = std::max(dt, std::abs(dq[j]) / jointSpeed(model, static_cast<int>(j)));
+        }
       }
       // Clamped as a double: a far-off waypoint (1e300 rad) must not overflow the int.
       const int n = static_cast<int>(std::clamp(std::ceil(dq.cwiseAbs().maxCoeff() / kStep), 1.0,

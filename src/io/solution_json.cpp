@@ -187,12 +187,14 @@ nlohmann::json metricsToJson(const pipeline::PreparedProblem& p, const placement
                       {"candidate_poses", p.G.size()},
                       {"candidate_poses_total", p.candidates_total},
                       {"poses_considered", sol.poses_considered},
+                      {"execution_time_s", sol.executionTime()},
                       {"runtime_s",
                        {{"total", sol.total_s},
                         {"reachability", sol.reachability_s},
                         {"guard_sampling", sol.guard_sampling_s},
                         {"trajectory_planning", sol.trajectory_planning_s},
                         {"tsp", sol.tsp_s},
+                        {"timing", sol.timing_s},
                         {"map_load_or_build", map_seconds},
                         {"setup", setup_seconds},
                         {"verification", sel.verification_s},
@@ -223,28 +225,42 @@ nlohmann::json partialToJson(const robot::RobotModel& model, const placement::Pa
   }
   nlohmann::json wps = nlohmann::json::array();
   for (const auto& q : part.plan.trajectory) wps.push_back(vec(q));
-  return {{"index", k},
-          {"pose_index", part.pose_index},
-          {"base_pose", pose(part.X_WB)},
-          {"reachable_points", part.reachable_points},
-          {"selected_guards", part.plan.selected_guards},
-          {"guards", gs},
-          {"trajectory",
-           {{"joint_names", model.planningJointNames()},
-            {"waypoints", wps},
-            {"waypoint_guard", part.plan.waypoint_guard}}},
-          {"path_length_m", part.plan.path_length_m},
-          {"covered_points", part.plan.covered},
-          {"covered_total", part.covered_total},
-          {"elapsed_s", part.elapsed_s},
-          {"edges_planned", part.plan.edges_planned},
-          {"edges_solved", part.plan.edges_solved},
-          {"edges_all_pairs", part.plan.edges_all_pairs},
-          {"guards_pruned", part.plan.guards_pruned},
-          {"runtime_s",
-           {{"guard_sampling", part.plan.guard_seconds},
-            {"trajectory_planning", part.plan.trajectory_seconds},
-            {"tsp", part.plan.tsp_seconds}}}};
+  nlohmann::json out = {{"index", k},
+                        {"pose_index", part.pose_index},
+                        {"base_pose", pose(part.X_WB)},
+                        {"reachable_points", part.reachable_points},
+                        {"selected_guards", part.plan.selected_guards},
+                        {"guards", gs},
+                        {"trajectory",
+                         {{"joint_names", model.planningJointNames()},
+                          {"waypoints", wps},
+                          {"waypoint_guard", part.plan.waypoint_guard}}},
+                        {"path_length_m", part.plan.path_length_m},
+                        {"covered_points", part.plan.covered},
+                        {"covered_total", part.covered_total},
+                        {"elapsed_s", part.elapsed_s},
+                        {"edges_planned", part.plan.edges_planned},
+                        {"edges_solved", part.plan.edges_solved},
+                        {"edges_all_pairs", part.plan.edges_all_pairs},
+                        {"guards_pruned", part.plan.guards_pruned},
+                        {"runtime_s",
+                         {{"guard_sampling", part.plan.guard_seconds},
+                          {"trajectory_planning", part.plan.trajectory_seconds},
+                          {"tsp", part.plan.tsp_seconds}}}};
+  const motion::TrajectoryTiming& t = part.timing;
+  if (!t.method.empty()) {
+    std::vector<bool> continuous = t.limits.continuous;
+    continuous.resize(static_cast<std::size_t>(t.limits.max_velocity.size()), false);
+    out["trajectory"]["timing"] = {{"method", t.method},
+                                   {"duration_s", t.duration_s},
+                                   {"waypoint_time_s", t.waypoint_time_s},
+                                   {"blend_deviation", t.blend_deviation},
+                                   {"max_velocity", vec(t.limits.max_velocity)},
+                                   {"max_acceleration", vec(t.limits.max_acceleration)},
+                                   {"continuous", continuous}};
+    out["execution_time_s"] = t.duration_s;
+  }
+  return out;
 }
 }  // namespace
 

@@ -307,17 +307,30 @@ struct Lin {
 };
 
 // The constraints of one interval of length h: the joint accelerations at both ends within the
-// limits (the end's x is x + 2 h u) and x at the end within [0, x_end_max].
+// limits (the end's x is x + 2 h u), each |c u + d x| <= a, and x at the end within
+// [0, x_end_max].
 void intervalConstraints(const Eigen::VectorXd& d1a, const Eigen::VectorXd& d2a,
                          const Eigen::VectorXd& d1b, const Eigen::VectorXd& d2b, double h,
                          const Eigen::VectorXd& amax, double x_end_max, std::vector<Lin>& out) {
   out.clear();
+  // Constraints on u alone (straight pieces: no curvature) fold into one bound each way, so the
+  // pairwise elimination below stays small.
+  double u_hi = std::numeric_limits<double>::infinity();
+  auto add = [&](double c, double d, double e) {
+    if (d == 0.0) {
+      if (std::abs(c) > 1e-300) u_hi = std::min(u_hi, e / std::abs(c));
+    } else {
+      out.push_back({c, d, e});
+      out.push_back({-c, -d, e});
+    }
+  };
   for (Eigen::Index j = 0; j < amax.size(); ++j) {
-    out.push_back({d1a[j], d2a[j], amax[j]});
-    out.push_back({-d1a[j], -d2a[j], amax[j]});
-    const double cb = d1b[j] + 2.0 * h * d2b[j];
-    out.push_back({cb, d2b[j], amax[j]});
-    out.push_back({-cb, -d2b[j], amax[j]});
+    add(d1a[j], d2a[j], amax[j]);
+    add(d1b[j] + 2.0 * h * d2b[j], d2b[j], amax[j]);
+  }
+  if (std::isfinite(u_hi)) {
+    out.push_back({1.0, 0.0, u_hi});
+    out.push_back({-1.0, 0.0, u_hi});
   }
   out.push_back({2.0 * h, 1.0, x_end_max});
   out.push_back({-2.0 * h, -1.0, 0.0});
@@ -565,6 +578,27 @@ std::unique_ptr<TimedPath> trapezoidalStops(const std::vector<Eigen::VectorXd>& 
   }
   fillTimes(k);
   return std::make_unique<PhasePath>(std::move(g), std::move(k), w[0], "trapezoidal");
+}
+
+TrajectoryTiming timingOf(const TimedPath& path, const TimingLimits& limits) {
+  TrajectoryTiming t;
+  t.method = path.method();
+  t.duration_s = path.duration();
+  t.waypoint_time_s = path.waypointTimes();
+  t.blend_deviation = path.blendDeviations();
+  t.limits = limits;
+  return t;
+}
+
+std::unique_ptr<TimedPath> retime(const std::vector<Eigen::VectorXd>& waypoints,
+                                  const TrajectoryTiming& timing) {
+  if (timing.method == "trapezoidal") return trapezoidalStops(waypoints, timing.limits);
+  if (timing.method != "totg") {
+    bad("retime: unknown method '" + timing.method + "' (expected totg | trapezoidal)");
+  }
+  TimingOptions options;
+  options.fixed_deviations = timing.blend_deviation;
+  return timeParameterize(waypoints, timing.limits, options);
 }
 
 double velocityLowerBound(const std::vector<Eigen::VectorXd>& waypoints,

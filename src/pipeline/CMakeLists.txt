@@ -4,5 +4,5 @@
 file(GLOB PLACECOVER_STRATEGY_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/strategies/*.cpp)
 placecover_add_layer(pipeline
-  SOURCES config.cpp settings.cpp registry.cpp problem.cpp bound.cpp diagnose.cpp evaluation.cpp ${PLACECOVER_STRATEGY_SOURCES}
+  SOURCES config.cpp settings.cpp registry.cpp problem.cpp bound.cpp diagnose.cpp evaluation.cpp timing.cpp ${PLACECOVER_STRATEGY_SOURCES}
   DEPS placecover::placement)

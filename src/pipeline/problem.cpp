@@ -11,6 +11,7 @@
 #include "placecover/geometry/surface_sampling.hpp"
 #include "placecover/motion/time_parameterization.hpp"
 #include "placecover/pipeline/registry.hpp"
+#include "placecover/pipeline/timing.hpp"
 #include "placecover/placement/candidates.hpp"
 #include "placecover/placement/verified_planner.hpp"
 #include "placecover/reachability/map_cache.hpp"
@@ -305,7 +306,13 @@ placement::Solution plan(const PreparedProblem& p, const PlannerConfig& config,
   problem.targets = p.targets.get();
   problem.G = p.G;
   problem.map = p.map.get();
-  return makeRelation(config)->plan(problem, config, planners, progress);
+  placement::Solution solution = makeRelation(config)->plan(problem, config, planners, progress);
+  // After the plan, so the plan does not depend on it.
+  TimingStepSettings timing;
+  timing.blend_deviation = config.algorithm.blend_deviation;
+  timing.check_step = config.algorithm.edge_check_step;
+  timeSolution(solution, *p.validator, p.timing_limits, timing);
+  return solution;
 }
 
 }  // namespace placecover::pipeline

@@ -73,6 +73,8 @@ constexpr SettingRow kRows[] = {
     number("algorithm.edge_check_step", "rad|m", PLACECOVER_FIELD(algorithm.edge_check_step), 0.01,
            closed(limits::kMinCheckStep, limits::kMaxCheckStep, true),
            "dense re-validation step of edge paths"),
+    number("algorithm.blend_deviation", "rad|m", PLACECOVER_FIELD(algorithm.blend_deviation), 0.05,
+           closed(0, 1), "largest blend deviation per joint of the timed trajectories (0: stops)"),
     number("algorithm.max_placements", "", PLACECOVER_FIELD(algorithm.max_placements), 0,
            closed(0, static_cast<double>(limits::kMaxCandidatePoses), true),
            "stop after this many placements (0: no limit)"),

@@ -136,3 +136,35 @@ def test_ctrl_c_stops_the_plan(small_scenario):
     with pytest.raises(KeyboardInterrupt):
         pc.plan(small_scenario, seed=3, threads=2, progress=interrupt)
     assert calls == [1]
+
+
+def test_timing_samples_the_timed_trajectory(small_solution):
+    doc = small_solution.to_dict()
+    total = 0.0
+    for k, part in enumerate(small_solution.partial_solutions):
+        timing = part.timing
+        record = doc["partial_solutions"][k]["trajectory"]["timing"]
+        assert timing.method == record["method"] == "totg"
+        assert timing.duration_s == record["duration_s"] == part.execution_time_s > 0
+        assert timing.waypoint_time_s.tolist() == record["waypoint_time_s"]
+        assert len(timing.blend_deviation) == len(part.trajectory)
+        timing.dt = 0.001
+        t, q, qd, qdd = timing.t, timing.q, timing.qd, timing.qdd
+        assert t[0] == 0 and t[-1] == timing.duration_s and (np.diff(t) > 0).all()
+        assert q.shape == qd.shape == qdd.shape == (len(t), part.trajectory.shape[1])
+        np.testing.assert_allclose(q[0], part.trajectory[0], atol=1e-12)
+        np.testing.assert_allclose(q[-1], part.trajectory[-1], atol=1e-9)
+        assert np.abs(qd[0]).max() == 0 and np.abs(qd[-1]).max() < 1e-9
+        # Within the limits, also by differences of the positions.
+        assert (np.abs(qd) <= timing.max_velocity * (1 + 1e-9)).all()
+        assert (np.abs(np.diff(q, axis=0)) / np.diff(t)[:, None]
+                <= timing.max_velocity * (1 + 1e-6)).all()
+        assert (np.abs(qdd) <= timing.max_acceleration * 1.01).all()
+        total += timing.duration_s
+    assert small_solution.execution_time_s == pytest.approx(total)
+    assert doc["metrics"]["execution_time_s"] == pytest.approx(total)
+    timing = small_solution.partial_solutions[0].timing  # a new object: dt 0.01 again
+    assert timing.dt == 0.01
+    timing.dt = 0.0
+    with pytest.raises(ValueError, match="dt > 0"):
+        timing.t

@@ -1,6 +1,7 @@
 // SVG charts of the side panel (pure string builders; tested by node --test):
 // Fig. 7 coverage vs number of partial solutions (mean +- std band for evaluations) and
-// Fig. 8 coverage vs runtime (scatter with a least-squares line for evaluations).
+// Fig. 8 coverage vs runtime (scatter with a least-squares line for evaluations), and the joint
+// speed chart of one timed partial solution (|qd_j| / limit over time).
 
 /** Least-squares line y = intercept + slope * x; null for < 2 points or no spread in x. */
 export function linearRegression(points) {
@@ -146,5 +147,21 @@ export function fig8Svg(fig8) {
     if (spec.regression) spec.legend = [{ label: 'partial solutions', color: '#1f5fbf', kind: 'dot' }, { label: 'least squares', kind: 'dashed' }];
   }
   else spec.lines = [{ x: [0, ...pts.map((p) => p[0])], y: [0, ...pts.map((p) => p[1])], color: '#1f5fbf' }];
+  return chartSvg(spec);
+}
+
+const JOINT_COLORS = ['#1f5fbf', '#d9731a', '#2a9d4b', '#c0392b', '#8e44ad', '#7f5539', '#e377c2', '#555555', '#17becf', '#bcbd22'];
+
+/** |qd_j| / velocity limit over time of one partial solution (speed: {t, ratio[joint][sample]}). */
+export function speedSvg(speed, jointNames = [], title = 'Joint speed / limit') {
+  const tMax = speed.t.length ? speed.t[speed.t.length - 1] : 0;
+  const spec = {
+    title, xLabel: 'time [s]', yLabel: '|q̇| / limit',
+    xDomain: [0, tMax > 0 ? tMax : 1], yDomain: [0, 1.05], height: 240,
+    lines: speed.ratio.map((r, j) => ({ x: speed.t, y: r, color: JOINT_COLORS[j % JOINT_COLORS.length] })),
+  };
+  if (jointNames.length === speed.ratio.length && jointNames.length <= 10) {
+    spec.legend = jointNames.map((label, j) => ({ label, color: JOINT_COLORS[j % JOINT_COLORS.length] }));
+  }
   return chartSvg(spec);
 }

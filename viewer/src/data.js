@@ -90,7 +90,21 @@ function parsePlacement(p, i, dofs) {
     pathLength: need(p, 'path_length_m', path),
     elapsed: need(p, 'elapsed_s', path),
     runtime: need(p, 'runtime_s', path),
+    executionTime: typeof p.execution_time_s === 'number' ? p.execution_time_s : null,
+    speed: parseSpeed(p.speed, `${path}.speed`),
   };
+}
+
+function parseSpeed(s, path) {
+  if (s === undefined || s === null) return null;
+  const t = numberArray(need(s, 't', path), `${path}.t`);
+  const ratio = need(s, 'ratio', path);
+  if (!Array.isArray(ratio)) fail(`${path}.ratio`, 'expected one array per joint');
+  ratio.forEach((r, j) => {
+    numberArray(r, `${path}.ratio[${j}]`);
+    if (r.length !== t.length) fail(`${path}.ratio[${j}]`, 'expected one value per time');
+  });
+  return { t, ratio };
 }
 
 function parseTargets(t, placementCount) {

@@ -1,5 +1,5 @@
 // The side panel: summary, layer toggles, playback controls, Tables I/II and the charts.
-import { fig7Svg, fig8Svg } from './charts.js';
+import { fig7Svg, fig8Svg, speedSvg } from './charts.js';
 import { placementColor, toHex } from './colors.js';
 import { LAYERS } from './viewer.js';
 
@@ -36,24 +36,26 @@ function placementTable(data, viewer) {
       el('td', {}, swatch, String(p.index + 1)),
       el('td', {}, `${f(p.pose.x, 1)}, ${f(p.pose.y, 1)}, ${f((p.pose.yaw * 180) / Math.PI, 0)}°`), el('td', {}, p.guardCount),
       el('td', {}, p.coveredNew), el('td', {}, f(100 * p.coverageAfter, 1)),
-      el('td', {}, f(p.pathLength)), el('td', {}, f(t)));
+      el('td', {}, f(p.pathLength)), el('td', {}, f(t)), el('td', {}, f(p.executionTime)));
     return tr;
   });
   const m = data.metrics;
   rows.push(el('tr', { class: 'total' }, el('td', {}, 'total'), el('td', {}, ''),
     el('td', {}, m.guards), el('td', {}, m.covered_points), el('td', {}, f(100 * m.coverage, 1)),
-    el('td', {}, f(m.path_length_m)), el('td', {}, f(m.runtime_s.total))));
-  return table(['#', 'x, y [m], yaw', 'guards', 'points', 'cov. %', 'path m', 'time s'], rows, 'placements');
+    el('td', {}, f(m.path_length_m)), el('td', {}, f(m.runtime_s.total)), el('td', {}, f(m.execution_time_s))));
+  return table(['#', 'x, y [m], yaw', 'guards', 'points', 'cov. %', 'path m', 'time s', 'exec. s'], rows, 'placements');
 }
 
-/** Table II: runtime per phase. */
-function runtimeTable(rt) {
+/** Table II: runtime per phase, and the execution time of the timed trajectories (total row). */
+function runtimeTable(rt, execution) {
   const phases = [['reachability', 'reachability'], ['verification', 'verification (IK checks)'], ['guard_sampling', 'guard sampling'],
     ['trajectory_planning', 'trajectory planning'], ['tsp', 'TSP'], ['total', 'total (planning)'],
-    ['map_load_or_build', 'map load / build'], ['setup', 'set-up']];
+    ['timing', 'trajectory timing'], ['map_load_or_build', 'map load / build'], ['setup', 'set-up']];
+  const outside = new Set(['total', 'timing', 'map_load_or_build', 'setup']);
   const rows = phases.filter(([k]) => k in rt).map(([k, label]) => el('tr', k === 'total' ? { class: 'total' } : {},
-    el('td', {}, label), el('td', {}, f(rt[k], 3)), el('td', {}, k === 'total' || !(rt.total > 0) || k === 'map_load_or_build' || k === 'setup' ? '' : f((100 * rt[k]) / rt.total, 1))));
-  return table(['phase', 'time [s]', 'share [%]'], rows, 'runtime');
+    el('td', {}, label), el('td', {}, f(rt[k], 3)), el('td', {}, outside.has(k) || !(rt.total > 0) ? '' : f((100 * rt[k]) / rt.total, 1)),
+    el('td', {}, k === 'total' ? f(execution, 2) : '')));
+  return table(['phase', 'time [s]', 'share [%]', 'execution [s]'], rows, 'runtime');
 }
 
 function evaluationTable(ev) {
@@ -110,15 +112,25 @@ export function buildPanel(panel, data, viewer) {
       : m.lower_bound != null ? `${m.partial_solutions} (bound ≥ ${m.lower_bound})` : m.partial_solutions], ['guards', m.guards],
     ['path length', `${f(m.path_length_m, 1)} m`], ['runtime', `${f(m.runtime_s.total, 2)} s`],
     ['targets', `${m.covered_points} / ${m.target_points}`]].map(([k, v]) => el('div', {}, el('b', {}, String(v)), el('span', {}, k))));
+  const speed = el('div', { class: 'charts speed' });
+  let shown = null;
+  viewer.onChange((v) => {
+    if (v.selected === shown) return;
+    shown = v.selected;
+    const p = data.placements[v.selected];
+    speed.innerHTML = p && p.speed ? speedSvg(p.speed, data.jointNames ?? [], `Joint speed / limit, #${p.index + 1}`)
+      : '<p class="legend">No timed trajectory in this solution.</p>';
+  });
   const charts = el('div', { class: 'charts' });
   charts.innerHTML = fig7Svg(data.charts.fig7, data.charts.run ? data.charts.run.fig7 : null) + fig8Svg(data.charts.fig8);
   panel.append(title, meta, summary,
     section('Layers', layerToggles(viewer)),
     section('Playback', playbackControls(viewer, data)),
     section('Partial solutions (Table I)', placementTable(data, viewer)),
-    section('Runtime per phase (Table II)', runtimeTable(m.runtime_s)),
+    section('Runtime per phase (Table II)', runtimeTable(m.runtime_s, m.execution_time_s)),
     ...(ev ? [section(`Mean ± std over ${ev.runs} runs`, evaluationTable(ev))] : []),
     section('Charts (Figs. 7 and 8)', charts),
+    section('Joint speed of the selected partial solution', speed),
     el('p', { class: 'legend' }, 'Target points: colour of the partial solution that covers them, grey uncovered. ' +
       'Candidate poses: arrows, blue (few) to red (many initially reachable points). Guards: yellow boxes. ' +
       'Tool-focus trajectories: magenta.'));

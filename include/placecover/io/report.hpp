@@ -4,11 +4,13 @@
 /// solution.json (or an evaluation's summary.json) plus the scenario it names, and the page that
 /// inlines that document and the viewer bundle.
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace placecover::io {
 
@@ -29,6 +31,13 @@ struct ReportOptions {
   /// changed since the plan (recorded hash H, now N); the report uses the plan's scenario text
   /// but the current robot files". Empty: each line goes to log::warn.
   std::function<void(const std::string&)> warn;
+  /// Optional: the speed chart of one partial solution, from its planning waypoints and its
+  /// `trajectory.timing` record: {"t": [s], "ratio": [[|qd_j| / v_j per sample] per joint]}.
+  /// io runs no algorithm, so the caller samples the trajectory (the CLI:
+  /// pipeline::speedRatios). Empty, or a solution without timing: no chart.
+  std::function<nlohmann::json(const std::vector<Eigen::VectorXd>& waypoints,
+                               const nlohmann::json& timing)>
+      speed_chart;
 };
 
 /// Builds the data document of a solution: scenario meta data, metrics, the robot (URDF text

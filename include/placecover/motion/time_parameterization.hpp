@@ -89,6 +89,26 @@ std::unique_ptr<TimedPath> trapezoidalStops(const std::vector<Eigen::VectorXd>& 
 /// @throws InvalidArgument naming the first planning joint without a usable limit
 TimingLimits limitsOf(const robot::RobotModel& model);
 
+/// What solution.json keeps of a timed path (`trajectory.timing`): with the waypoints, enough to
+/// rebuild it (retime) without a robot or a validator.
+struct TrajectoryTiming {
+  std::string method;                   ///< "totg" or "trapezoidal"; empty: not timed
+  double duration_s = 0.0;              ///< TimedPath::duration()
+  std::vector<double> waypoint_time_s;  ///< TimedPath::waypointTimes()
+  std::vector<double> blend_deviation;  ///< TimedPath::blendDeviations()
+  TimingLimits limits;                  ///< the limits it was timed with
+};
+
+/// The record of @p path timed with @p limits.
+TrajectoryTiming timingOf(const TimedPath& path, const TimingLimits& limits);
+
+/// Rebuilds the trajectory @p timing records along @p waypoints (the waypoints it was timed
+/// along): method "totg" with the recorded deviations fixed (default integration step, as the
+/// planner uses), "trapezoidal" as trapezoidalStops.
+/// @throws InvalidArgument for an unknown method or sizes that differ
+std::unique_ptr<TimedPath> retime(const std::vector<Eigen::VectorXd>& waypoints,
+                                  const TrajectoryTiming& timing);
+
 /// The lower bound sum over segments of max_j |dq_j| / v_j (s).
 double velocityLowerBound(const std::vector<Eigen::VectorXd>& waypoints,
                           const TimingLimits& limits);

@@ -28,6 +28,7 @@ struct AlgorithmConfig {
   double coverage_target{};          ///< stop at this fraction of the points (1: all)
   std::uint64_t edge_max_samples{};  ///< BiRRT sample budget per edge (edges birrt_*)
   double edge_check_step{};          ///< rad or m: dense re-validation step of edge paths
+  double blend_deviation{};  ///< rad or m per joint: largest blend deviation of the timing step
   /// "paper": the published method bit for bit (map relation, greedy); "best" (default): the
   /// verified relation with the lazy greedy selector and redundancy pruning.
   std::string mode;

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "placecover/coverage/coverage_planner.hpp"
+#include "placecover/motion/time_parameterization.hpp"
 #include "placecover/placement/reachability_relation.hpp"
 
 namespace placecover::placement {
@@ -60,6 +61,9 @@ struct PartialSolution {
   coverage::CoveragePlan plan;
   double elapsed_s = 0.0;         ///< planner wall time when this partial solution was done
   std::size_t covered_total = 0;  ///< points covered by this and all earlier partial solutions
+  /// The time parameterisation of plan.trajectory (set after planning by the pipeline's timing
+  /// step, pipeline/timing.hpp; method empty: not timed).
+  motion::TrajectoryTiming timing;
 };
 
 /// What the verified relation and its selector did (mode best).
@@ -99,6 +103,7 @@ struct Solution {
   double trajectory_planning_s = 0.0;
   double tsp_s = 0.0;
   double total_s = 0.0;
+  double timing_s = 0.0;  ///< wall time of timing and re-validating the trajectories (s)
   SelectionReport selection;
   /// The run was stopped early (CombinedProgress::should_stop): the partial solutions are the
   /// ones finished before the stop.
@@ -114,6 +119,12 @@ struct Solution {
     double l = 0.0;
     for (const auto& p : partials) l += p.plan.path_length_m;
     return l;
+  }
+  /// Execution time over all partial solutions' timed trajectories (s).
+  double executionTime() const {
+    double t = 0.0;
+    for (const auto& p : partials) t += p.timing.duration_s;
+    return t;
   }
   double coverage() const {
     return target_count == 0 ? 0.0 : static_cast<double>(covered.size()) / target_count;

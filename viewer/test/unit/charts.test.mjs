@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { chartSvg, clipLine, fig7Svg, fig8Svg, linearRegression, niceTicks } from '../../src/charts.js';
+import { chartSvg, clipLine, fig7Svg, fig8Svg, linearRegression, niceTicks, speedSvg } from '../../src/charts.js';
 import { placementColor, reachColor, targetColors, toHex, UNCOVERED } from '../../src/colors.js';
 
 test('linearRegression fits a line and rejects degenerate input', () => {
@@ -56,4 +56,11 @@ test('clipLine keeps the regression line inside the chart', () => {
   assert.deepEqual(clipLine({ slope: 0, intercept: 50 }, [0, 4], [0, 100]), [0, 50, 4, 50]);
   assert.equal(clipLine({ slope: 0, intercept: 150 }, [0, 4], [0, 100]), null);
   assert.equal(clipLine({ slope: 1, intercept: 200 }, [0, 4], [0, 100]), null);
+});
+
+test('the speed chart draws one line per joint with a legend of the joint names', () => {
+  const svg = speedSvg({ t: [0, 1, 2], ratio: [[0, 1, 0], [0, 0.5, 0]] }, ['a', 'b']);
+  assert.equal((svg.match(/<polyline/g) || []).length, 2);
+  assert.ok(svg.includes('>a</text>') && svg.includes('>b</text>'));
+  assert.ok(!speedSvg({ t: [0, 1], ratio: [[0, 0]] }, []).includes('NaN'));
 });

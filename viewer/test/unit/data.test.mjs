@@ -90,3 +90,12 @@ test('base64 helpers decode little-endian typed arrays', () => {
   assert.deepEqual(Array.from(f), [1.5, -2]);
   assert.throws(() => decodeTyped('AQID', Float32Array, 1, 'x'), /multiple of 4/);
 });
+
+test('the speed chart data is optional and checked per joint', () => {
+  const a = makeDoc();
+  assert.equal(parseReportData(a).placements[0].speed, null);
+  a.placements[0].speed = { t: [0, 1, 2], ratio: [[0, 1, 0], [0, 0.5, 0]] };
+  assert.deepEqual(parseReportData(a).placements[0].speed.ratio[1], [0, 0.5, 0]);
+  a.placements[0].speed.ratio[1].pop();
+  assert.throws(() => parseReportData(a), /placements\[0\]\.speed\.ratio\[1\]: expected one value per time/);
+});
