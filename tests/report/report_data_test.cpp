@@ -188,9 +188,20 @@ TEST_F(ReportData, PlacementMotionIsTheFullJointTrajectoryWithTimesAndFocusPath)
   }
 }
 
-TEST_F(ReportData, SegmentTimeIsTheSlowestJointAtItsVelocityLimit) {
-  const json& wps = solution()["partial_solutions"][0]["trajectory"]["waypoints"];
-  const json& times = data()["placements"][0]["times"];
+TEST_F(ReportData, SegmentTimesAreTheTimedTrajectorysElseTheSlowestJoint) {
+  // Timed: the waypoints' times of trajectory.timing (playback in real time).
+  const json& timed = solution()["partial_solutions"][0]["trajectory"]["timing"]["waypoint_time_s"];
+  const json& shown = data()["placements"][0]["times"];
+  ASSERT_EQ(shown.size(), timed.size());
+  for (std::size_t i = 0; i < timed.size(); ++i) {
+    EXPECT_NEAR(shown[i].get<double>(), timed[i].get<double>(), 1e-4);
+  }
+  // Without timing (older solutions): each segment at its slowest joint's velocity limit.
+  json sol = solution();
+  for (auto& part : sol["partial_solutions"]) part["trajectory"].erase("timing");
+  const json d = io::solutionReportData(sol, "out/solution.json");
+  const json& wps = sol["partial_solutions"][0]["trajectory"]["waypoints"];
+  const json& times = d["placements"][0]["times"];
   ASSERT_GE(wps.size(), 2U);
   const Eigen::VectorXd dq = vec(wps[1]) - vec(wps[0]);
   double dt = 0.0;
