@@ -221,7 +221,7 @@ check "the last line is the error ($(tail -n 1 "$tmp/err"))" -- \
 check "no line but the last says error" -- test "$(grep -c "error" "$tmp/err")" -eq 1
 run_failing 2 -- "$bin" frobnicate
 last_line_is "placecover: error: unknown subcommand 'frobnicate' (expected robot, reachmap, \
-plan, report, evaluate, bound; run with --help for usage)"
+plan, report, export, evaluate, bound; run with --help for usage)"
 run_failing 2 -- "$bin" reachmap frobnicate
 last_line_is "placecover: error: unknown subcommand 'frobnicate' (expected build, info, slice; \
 run with --help for usage)"
