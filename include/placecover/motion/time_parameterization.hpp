@@ -39,11 +39,16 @@ using BlendCheck = std::function<bool(const std::vector<Eigen::VectorXd>& states
 
 /// How to parameterise.
 struct TimingOptions {
-  /// Largest distance per joint (rad or m) a blend may pass from its waypoint; one value per
-  /// joint, or empty for no blends (stop at every waypoint that is a corner).
+  /// Largest distance per joint (rad or m) a blend may pass from its waypoint (each joint's
+  /// component of the offset from the waypoint to the blend's middle, the path point nearest
+  /// it; the blend also stays within half of each adjacent segment); one value per joint, or
+  /// empty for no blends (stop at every waypoint that is a corner). Collinear waypoints need
+  /// neither a blend nor a stop; a reversal always stops.
   Eigen::VectorXd max_deviation;
-  /// When non-empty: the blend deviation to use at each waypoint (size = waypoints), 0 = stop;
-  /// overrides max_deviation and skips shrinking (used to rebuild a stored trajectory).
+  /// When non-empty: the blend deviation to use at each waypoint (size = waypoints; the
+  /// Euclidean joint-space distance from the waypoint to the blend's middle, as
+  /// TimedPath::blendDeviations() reports it), 0 = stop; overrides max_deviation and skips
+  /// shrinking (used to rebuild a stored trajectory).
   std::vector<double> fixed_deviations;
   BlendCheck check;                ///< optional re-validation of each blend
   double check_step = 0.01;        ///< rad or m between checked blend states
@@ -71,7 +76,13 @@ class TimedPath {
   std::vector<TimedState> sampleEvery(double dt) const;
 };
 
-/// Time-optimal parameterisation (phase plane, blends, exact stops).
+/// Time-optimal parameterisation (phase plane, blends, exact stops). The time law is computed on
+/// a grid of path intervals of constant path acceleration (about integration_step long at the
+/// top path speed): a backward pass gives the largest path speed from which the end is still
+/// reachable (the envelope of the backward integrations from every switching point), a forward
+/// pass from rest takes the largest feasible acceleration under it; every limit holds at both
+/// ends of every interval. When check is set, each blend's states are checked in waypoint
+/// order; a rejected blend's deviation is halved (four times at most), then it becomes a stop.
 /// @throws InvalidArgument on sizes that differ, non-finite values or limits <= 0
 std::unique_ptr<TimedPath> timeParameterize(const std::vector<Eigen::VectorXd>& waypoints,
                                             const TimingLimits& limits,
