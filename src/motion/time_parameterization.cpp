@@ -521,7 +521,18 @@ std::unique_ptr<TimedPath> timeParameterize(const std::vector<Eigen::VectorXd>& 
       if (k == 0 || k + 1 == d.points.size() || straight(c) || reversal(c)) dev[k] = 0.0;
     }
   } else {
+    std::vector<bool> exact(d.points.size(), false);
+    if (!options.exact.empty()) {
+      if (options.exact.size() != w.size()) {
+        bad(std::string(fn) + ": expected exact of size " + std::to_string(w.size()) + ", got " +
+            std::to_string(options.exact.size()));
+      }
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        if (options.exact[k]) exact[d.of_waypoint[k]] = true;
+      }
+    }
     for (std::size_t k = 1; k + 1 < d.points.size(); ++k) {
+      if (exact[k]) continue;
       dev[k] = allowedDeviation(d.corners[k], options.max_deviation);
       if (!options.check || dev[k] == 0.0) continue;
       for (int tries = 0;; ++tries) {

@@ -24,6 +24,11 @@ void timeSolution(placement::Solution& solution, const constraints::StateValidat
     options.max_deviation =
         Eigen::VectorXd::Constant(limits.max_velocity.size(), settings.blend_deviation);
     options.check_step = settings.check_step;
+    // Coverage happens at the guards: the trajectory passes them exactly (no blend there).
+    options.exact.assign(part.plan.trajectory.size(), false);
+    for (std::size_t i = 0; i < part.plan.waypoint_guard.size() && i < options.exact.size(); ++i) {
+      options.exact[i] = part.plan.waypoint_guard[i] >= 0;
+    }
     options.check = [&](const std::vector<Eigen::VectorXd>& states) {
       for (const auto& q : states) {
         if (!validator.isValid(data, q, part.X_WB)) return false;

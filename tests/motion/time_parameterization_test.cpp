@@ -248,6 +248,25 @@ TEST(TimeParameterization, RejectedBlendShrinksThenStops) {
   }
 }
 
+TEST(TimeParameterization, ExactWaypointsArePassedExactly) {
+  const Path path = {vec({0, 0}), vec({1, 0}), vec({1, 1}), vec({2, 1}), vec({2, 2})};
+  TimingOptions o = blends(vec({0.1, 0.1}));
+  o.exact = {false, false, true, false, false};
+  const auto tp = timeParameterize(path, kLim2, o);
+  expectValid(*tp, path, kLim2);
+  EXPECT_GT(tp->blendDeviations()[1], 0.0);
+  EXPECT_EQ(tp->blendDeviations()[2], 0.0);
+  EXPECT_GT(tp->blendDeviations()[3], 0.0);
+  const TimedState at = tp->sample(tp->waypointTimes()[2]);
+  EXPECT_LT((at.q - path[2]).norm(), 1e-12);
+  // Without the exact mark the same corner is blended, and the trajectory is faster.
+  const auto free = timeParameterize(path, kLim2, blends(vec({0.1, 0.1})));
+  EXPECT_GT(free->blendDeviations()[2], 0.0);
+  EXPECT_LT(free->duration(), tp->duration());
+  o.exact = {true};
+  EXPECT_THROW(timeParameterize(path, kLim2, o), InvalidArgument);
+}
+
 TEST(TimeParameterization, ZeroDeviationStopsAtCorners) {
   const Path path = {vec({0, 0}), vec({1, 0}), vec({1, 1})};
   const auto tp = timeParameterize(path, kLim2, blends(vec({0.0, 0.0})));

@@ -29,7 +29,6 @@ TEST(Timing, EveryPartialIsTimedValidAndRebuiltExactly) {
   const placement::Solution sol = plan(prepared, prepared.config);
   ASSERT_GT(sol.partials.size(), 0U);
   constraints::ValidatorData data(*prepared.validator);
-  int blends = 0;
   for (const auto& part : sol.partials) {
     const motion::TrajectoryTiming& t = part.timing;
     ASSERT_EQ(t.method, "totg");
@@ -46,7 +45,13 @@ TEST(Timing, EveryPartialIsTimedValidAndRebuiltExactly) {
       EXPECT_LE(d, prepared.config.algorithm.blend_deviation *
                            std::sqrt(static_cast<double>(t.limits.max_velocity.size())) +
                        1e-12);
-      if (d > 0.0) ++blends;
+    }
+    // Coverage happens at the guards: the trajectory passes each guard waypoint exactly.
+    for (std::size_t i = 0; i < part.plan.waypoint_guard.size(); ++i) {
+      if (part.plan.waypoint_guard[i] < 0) continue;
+      EXPECT_EQ(t.blend_deviation[i], 0.0);
+      const motion::TimedState at = path->sample(t.waypoint_time_s[i]);
+      EXPECT_LT((at.q - part.plan.trajectory[i]).norm(), 1e-9);
     }
     for (const bool c : t.limits.continuous) EXPECT_FALSE(c);  // timed along the planned path
     int invalid = 0;
@@ -57,7 +62,6 @@ TEST(Timing, EveryPartialIsTimedValidAndRebuiltExactly) {
     }
     EXPECT_EQ(invalid, 0) << "partial " << part.pose_index;
   }
-  EXPECT_GT(blends, 0);
   EXPECT_GT(sol.executionTime(), 0.0);
 }
 

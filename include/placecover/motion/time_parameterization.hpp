@@ -50,6 +50,9 @@ struct TimingOptions {
   /// TimedPath::blendDeviations() reports it), 0 = stop; overrides max_deviation and skips
   /// shrinking (used to rebuild a stored trajectory).
   std::vector<double> fixed_deviations;
+  /// Waypoints the trajectory must pass exactly: no blend there (a stop at a corner). The
+  /// planner marks the guards, where the coverage happens. Size = waypoints, or empty for none.
+  std::vector<bool> exact;
   BlendCheck check;                ///< optional re-validation of each blend
   double check_step = 0.01;        ///< rad or m between checked blend states
   double integration_step = 1e-3;  ///< s, phase-plane integration step
