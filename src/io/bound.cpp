@@ -24,7 +24,7 @@ void hashVec(Hasher& h, const Eigen::Vector3d& v) {
 // Everything the verified relation depends on.
 std::uint64_t relationKey(const PreparedScenario& p, const placement::VerifySettings& vs) {
   Hasher h;
-  h.str("placecover-verified-relation-3");  // 3: the seed library of the default effort
+  h.str("placecover-verified-relation-4");  // 3: the seed library, 4: its slack attempt
   h.value(p.scenario.robot->hash());
   for (const auto& pair : p.collision->acm().pairs()) {  // robot config `acm` changes them
     h.value(pair.link_a);

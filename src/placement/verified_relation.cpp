@@ -20,6 +20,8 @@ constexpr std::uint64_t kLibraryStream = 0x5eedb;
 // rad beyond the normal tolerance: library seeds whose tool axis is that near the wanted one
 constexpr double kLibraryAngleMargin = 0.3;
 constexpr std::size_t kMaxSeeds = 2;
+// of coverage_radius: how far from a point the slack attempt aims (a margin for the axis tolerance)
+constexpr double kSlackFraction = 0.6;
 constexpr std::size_t kNoCell =
     static_cast<std::size_t>(-1);  // witnesses an IK check starts from before its own attempts
 }  // namespace
@@ -360,11 +362,22 @@ void VerifiedRelation::runCheck(std::size_t g, int t, const std::vector<Witness>
   }
   if (check.attempts <= 0) return;
   if (library_) {
-    // The transport attempt, then the library configurations nearest the target.
+    // The transport attempt, then the library configurations nearest the target but the last.
     check.covers = from(model.transport());
-    for (std::size_t k = 0; !check.covers && k < check.library.size(); ++k) {
+    const std::size_t n_lib = check.library.size();
+    for (std::size_t k = 0; !check.covers && k + 1 < n_lib; ++k) {
       check.covers = from(library_->q(check.library[k]));
     }
+    if (check.covers) return;
+    // Coverage-radius slack: the focus only has to come within coverage_radius of the point, so
+    // the last attempt aims at a point kSlackFraction * coverage_radius from it towards the base
+    // (in the plane of the point's normal), from the last library seed or else the transport.
+    Eigen::Vector3d towards = X_WB.translation() - p;
+    towards -= towards.dot(n) * n;
+    if (towards.norm() < 1e-9) return;
+    target.p_BT = X_BW * (p + kSlackFraction * task_.coverage_radius * towards.normalized() +
+                          task_.standoff * n);
+    check.covers = from(n_lib == 0 ? model.transport() : library_->q(check.library.back()));
     return;
   }
   robot::IkSolver& solver = check.attempts == 1 ? s.single : s.solver;

@@ -193,6 +193,31 @@ std::string fingerprint(const Solution& sol) {
   return out.str();
 }
 
+// A point 4 cm beyond the arm's 1.5 m reach: no configuration puts the tool on it, but one puts
+// the focus within coverage_radius (0.1 m) of it, which is all a pair needs. The seed library's
+// slack attempt (aimed 0.6 coverage_radius towards the base) finds it; random restarts at the
+// point itself never converge.
+TEST(PlanVerifiedFake, APointJustBeyondReachIsCoveredThroughTheCoverageRadiusSlack) {
+  const PlanarScene scene;
+  const std::vector<Eigen::Vector3d> p{{1.54, 0.0, 0.0}};
+  const coverage::TargetPoints T(p, {Eigen::Vector3d::UnitZ()});
+  const std::vector<Eigen::Isometry3d> G{Eigen::Isometry3d::Identity()};
+  const auto task = PlanarScene::settings().task;
+  VerifiedRelation slack(scene.validator, T, G, *scene.map, task, VerifySettings{}, 5);
+  EXPECT_EQ(slack.verify(0).ids(), std::vector<int>{0});
+  const Eigen::VectorXd* q = slack.solution(0, 0);
+  ASSERT_NE(q, nullptr);
+  robot::RobotData rd(scene.validator->robot());
+  robot::toolForwardKinematics(scene.validator->robot(), rd, *q);
+  const Eigen::Vector3d focus = coverage::toolFocus(scene.validator->robot(), rd, G[0], 0.0);
+  EXPECT_LT((focus - p[0]).norm(), task.coverage_radius);
+  EXPECT_GT((focus - p[0]).norm(), 0.03);  // the arm is 4 cm short of the point
+  VerifySettings restarts;
+  restarts.library_size = 0;
+  VerifiedRelation direct(scene.validator, T, G, *scene.map, task, restarts, 5);
+  EXPECT_TRUE(direct.verify(0).none());
+}
+
 TEST(PlanVerifiedFake, SameSeedSameSolutionAtOneAndTwoThreads) {
   const PlanarScene scene;
   auto run = [&](int threads) {

@@ -159,8 +159,13 @@ TEST_F(Verified, PointsWithoutAnIkSolutionOfTheirOwnAreCoveredByWitnesses) {
   EXPECT_GT(witnessed, 20U);
 }
 
-TEST_F(Verified, ExhaustiveEffortFindsAtLeastTheDefaultPairs) {
-  VerifiedRelation def = relation();
+// Against the default effort without the seed library (the transport attempt and random
+// restarts at the point): the library's coverage-radius slack attempt finds pairs the exhaustive
+// effort (restarts at the point only) does not.
+TEST_F(Verified, ExhaustiveEffortFindsAtLeastTheRestartPairs) {
+  VerifySettings restarts;
+  restarts.library_size = 0;
+  VerifiedRelation def = relation(restarts);
   def.verifyEverything();
   VerifySettings vs;
   vs.effort = VerifyEffort::kExhaustive;

@@ -77,8 +77,11 @@ struct VerifySettings {
   /// from the transport configuration, then from the library configurations whose tool origin
   /// lies within library_radius of the target and whose axis is within the normal tolerance
   /// + 0.3 rad of the wanted one (nearest first, at most min(library_seeds, ik.max_attempts - 1)),
-  /// instead of random restarts. 0: no library (the transport attempt and random restarts; the
-  /// exhaustive effort always).
+  /// instead of random restarts. The last library seed (or, with none, the transport again) aims
+  /// at the coverage-radius slack instead: a point 0.6 coverage_radius from the target point
+  /// towards the base, in the plane of its normal (a focus there still covers the point).
+  /// 0: no library (the transport attempt and random restarts at the point; the exhaustive
+  /// effort always).
   std::size_t library_size = 50000;
   double library_radius = 0.1;    ///< m
   std::size_t library_seeds = 2;  ///< library seeds per pair (at most)
