@@ -22,6 +22,10 @@ constexpr double kLibraryAngleMargin = 0.3;
 constexpr std::size_t kMaxSeeds = 2;
 // of coverage_radius: how far from a point the slack attempt aims (a margin for the axis tolerance)
 constexpr double kSlackFraction = 0.6;
+// The exhaustive effort's slack ring: directions in the normal's plane (the first towards the
+// base), IK attempts per slack target (random restarts after the transport attempt).
+constexpr int kExhaustiveSlackDirections = 6;
+constexpr int kExhaustiveSlackAttempts = 5;
 constexpr std::size_t kNoCell =
     static_cast<std::size_t>(-1);  // witnesses an IK check starts from before its own attempts
 }  // namespace
@@ -168,9 +172,10 @@ struct VerifiedRelation::Pool {
           robot_data(v.robot()),
           focus_data(v.robot()),
           solver(v.robot(), ik),
-          single(v.robot(), oneAttempt(ik)) {}
-    static robot::IkSettings oneAttempt(robot::IkSettings ik) {
-      ik.max_attempts = 1;
+          single(v.robot(), attempts(ik, 1)),
+          slack(v.robot(), attempts(ik, kExhaustiveSlackAttempts)) {}
+    static robot::IkSettings attempts(robot::IkSettings ik, int n) {
+      ik.max_attempts = n;
       return ik;
     }
     constraints::ValidatorData validator_data;
@@ -178,6 +183,7 @@ struct VerifiedRelation::Pool {
     robot::RobotData focus_data;
     robot::IkSolver solver;  // the transport attempt, then random restarts
     robot::IkSolver single;  // one attempt from a given start (a witness)
+    robot::IkSolver slack;   // the exhaustive effort's attempts per slack target
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
   Pool(const constraints::StateValidator& v, const robot::IkSettings& ik)
@@ -248,6 +254,7 @@ struct VerifiedRelation::Check {
   std::vector<int> seeds;      // indices of earlier witnesses to start IK from, nearest first
   std::vector<int> library;    // then library entries to start IK from, best first
   int attempts = 0;            // then: the transport attempt and random restarts
+  bool slack_ring = false;     // then (exhaustive effort): the slack ring
   bool covers = false;         // the last found configuration covers the point itself
   std::vector<Witness> found;  // every valid configuration, in the order found
 };
@@ -282,8 +289,9 @@ VerifiedRelation::VerifiedRelation(std::shared_ptr<const constraints::StateValid
       solutions_(G.size()),
       pool_(std::make_unique<Pool>(*validator_, settings_.ik)) {
   Stopwatch sw;
-  const ReachBound reach(map, settings_.reach_dilation,
-                         settings_.oriented_bound ? task_.normal_tolerance : -1.0);
+  auto reach_ptr = std::make_unique<ReachBound>(
+      map, settings_.reach_dilation, settings_.oriented_bound ? task_.normal_tolerance : -1.0);
+  const ReachBound& reach = *reach_ptr;
   // Only points within the bound's radius (plus the standoff) of a pose can pass it.
   const double radius = reach.radius() + task_.standoff + 1e-9;
   tbb::enumerable_thread_specific<std::vector<int>> near;
@@ -298,6 +306,8 @@ VerifiedRelation::VerifiedRelation(std::shared_ptr<const constraints::StateValid
     }
   });
   for (const auto& b : bound_) stats_.bound_pairs += b.count();
+  // The exhaustive effort's bound is position only: its slack ring skips targets outside it.
+  if (settings_.effort == VerifyEffort::kExhaustive) position_bound_ = std::move(reach_ptr);
   if (settings_.library_size > 0) {
     library_ = std::make_unique<Library>();
     const auto& model = validator_->robot();
@@ -349,11 +359,12 @@ void VerifiedRelation::runCheck(std::size_t g, int t, const std::vector<Witness>
     check.found.push_back({q, coverage::toolFocus(model, s.focus_data, X_WB, task_.standoff)});
     return (check.found.back().focus_W - p).norm() < task_.coverage_radius;
   };
+  const auto solve = [&](robot::IkSolver& solver, const Eigen::VectorXd& q0) {
+    return solver.solve(s.robot_data, target, q0, rng, accept).ok();
+  };
   // One attempt from each seed draws nothing from rng, so the attempts after them are those of
   // an unseeded check.
-  const auto from = [&](const Eigen::VectorXd& q0) {
-    return s.single.solve(s.robot_data, target, q0, rng, accept).ok();
-  };
+  const auto from = [&](const Eigen::VectorXd& q0) { return solve(s.single, q0); };
   for (int w : check.seeds) {
     if (from(witnesses[static_cast<std::size_t>(w)].q)) {
       check.covers = true;
@@ -381,7 +392,24 @@ void VerifiedRelation::runCheck(std::size_t g, int t, const std::vector<Witness>
     return;
   }
   robot::IkSolver& solver = check.attempts == 1 ? s.single : s.solver;
-  check.covers = solver.solve(s.robot_data, target, model.transport(), rng, accept).ok();
+  check.covers = solve(solver, model.transport());
+  if (check.covers || !check.slack_ring) return;
+  // The exhaustive effort's slack ring: a focus within coverage_radius of the point covers it,
+  // so IK also aims at kExhaustiveSlackDirections points kSlackFraction * coverage_radius from it
+  // in the plane of its normal, the first towards the base (the default's slack target), skipping
+  // those whose tool origin the position bound excludes (no IK could reach them).
+  Eigen::Vector3d u = X_WB.translation() - p;
+  u -= u.dot(n) * n;
+  if (u.norm() < 1e-9) u = n.unitOrthogonal();
+  u.normalize();
+  const Eigen::Vector3d v = n.cross(u);
+  for (int k = 0; k < kExhaustiveSlackDirections && !check.covers; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / kExhaustiveSlackDirections;
+    const Eigen::Vector3d dir = std::cos(a) * u + std::sin(a) * v;
+    target.p_BT = X_BW * (p + kSlackFraction * task_.coverage_radius * dir + task_.standoff * n);
+    if (!position_bound_->mayReach(target.p_BT)) continue;
+    check.covers = solve(s.slack, model.transport());
+  }
 }
 
 bool VerifiedRelation::checkPair(std::size_t g, int t, Eigen::VectorXd* q_out) const {
@@ -462,6 +490,7 @@ void VerifiedRelation::checkPoints(std::size_t g, const std::vector<int>& todo) 
       const bool covered = coverable_[g].test(static_cast<std::size_t>(t));
       c.attempts = settings_.ik.max_attempts;
       if (!exhaustive && covered) c.attempts = 0;
+      c.slack_ring = exhaustive && !covered;
       // Failed-neighbour shortcut: after the first batch every point lies within delta of a
       // checked one; with no witness within 2 delta those all failed, so one attempt will do.
       if (!exhaustive && !covered && c.seeds.empty() && spacing < delta) c.attempts = 1;

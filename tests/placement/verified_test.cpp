@@ -162,13 +162,11 @@ TEST_F(Verified, PointsWithoutAnIkSolutionOfTheirOwnAreCoveredByWitnesses) {
   EXPECT_GT(witnessed, 20U);
 }
 
-// Against the default effort without the seed library (the transport attempt and random
-// restarts at the point): the library's coverage-radius slack attempt finds pairs the exhaustive
-// effort (restarts at the point only) does not.
-TEST_F(Verified, ExhaustiveEffortFindsAtLeastTheRestartPairs) {
-  VerifySettings restarts;
-  restarts.library_size = 0;
-  VerifiedRelation def = relation(restarts);
+// The exhaustive effort is an upper reference of the default one: every pair the default effort
+// finds (library seeds, the slack attempt towards the base, near misses, witnesses) the
+// exhaustive one finds too (restarts at the point, the slack ring, near misses, witnesses).
+TEST_F(Verified, ExhaustiveEffortFindsEveryDefaultPair) {
+  VerifiedRelation def = relation();
   def.verifyEverything();
   VerifySettings vs;
   vs.effort = VerifyEffort::kExhaustive;
@@ -179,8 +177,10 @@ TEST_F(Verified, ExhaustiveEffortFindsAtLeastTheRestartPairs) {
   for (std::size_t g = 0; g < def.size(); ++g) {
     n_def += def.coverable(g).count();
     n_ex += ex.coverable(g).count();
+    EXPECT_EQ(def.coverable(g).countAndNot(ex.coverable(g)), 0U) << "pose " << g;
     EXPECT_EQ(ex.checked(g), ex.bound(g));
   }
+  EXPECT_GT(n_def, 0U);
   EXPECT_GE(n_ex, n_def);
   EXPECT_GE(ex.stats().pairs_checked, def.stats().pairs_checked);
   EXPECT_EQ(ex.stats().pairs_checked, ex.stats().bound_pairs);

@@ -56,8 +56,12 @@ class ReachBound {
 
 /// How hard the verified relation looks for a coverable pair's configuration.
 enum class VerifyEffort {
-  kDefault,     ///< IK only for points no configuration found so far covers
-  kExhaustive,  ///< IK for every pair of the bound, kExhaustiveIkAttempts attempts (a reference)
+  kDefault,  ///< IK only for points no configuration found so far covers
+  /// IK for every pair of the position-only bound, kExhaustiveIkAttempts attempts at the point
+  /// (after the witness seeds) and, for a point no earlier batch covers when they fail, 5 more
+  /// at each of 6 slack targets 0.6 coverage_radius from it in its normal's plane (a ring, the
+  /// first towards the base) whose tool origin the position bound allows (a reference).
+  kExhaustive,
 };
 
 /// IK attempts per pair of VerifyEffort::kExhaustive (at least).
@@ -137,8 +141,9 @@ class VerifiedRelation {
   /// Work so far.
   const VerifyStats& stats() const { return stats_; }
 
-  /// One pair check (IK + validator from the transport configuration and random restarts, no
-  /// witness seeds), deterministic in (seed, g, t); exposed for tests. @p q_out: the valid
+  /// One pair check (IK + validator from the transport configuration and random restarts, or the
+  /// library seeds and the slack attempt; no witness seeds), deterministic in (seed, g, t);
+  /// exposed for tests. @p q_out: the valid
   /// configuration whose focus lies within the coverage radius of t.
   bool checkPair(std::size_t g, int t, Eigen::VectorXd* q_out) const;
 
@@ -165,6 +170,7 @@ class VerifiedRelation {
   VerifyStats stats_;
   std::unique_ptr<Pool> pool_;
   std::unique_ptr<Library> library_;
+  std::unique_ptr<ReachBound> position_bound_;  // the exhaustive effort's slack ring
   std::vector<int> hits_;
 };
 
