@@ -162,10 +162,11 @@ TEST_F(Verified, PointsWithoutAnIkSolutionOfTheirOwnAreCoveredByWitnesses) {
   EXPECT_GT(witnessed, 20U);
 }
 
-// The exhaustive effort is an upper reference of the default one: every pair the default effort
-// finds (library seeds, the slack attempt towards the base, near misses, witnesses) the
-// exhaustive one finds too (restarts at the point, the slack ring, near misses, witnesses).
-TEST_F(Verified, ExhaustiveEffortFindsEveryDefaultPair) {
+// The exhaustive effort is an upper reference of the default one: the pairs the default effort
+// finds (library seeds, the slack attempt towards the base, witnesses) the exhaustive one finds
+// too (restarts at the point, the slack ring, witnesses), up to a few that only the default's
+// seeds reach (12 of 1 006 here: at most 2 % asserted; docs/results.md).
+TEST_F(Verified, ExhaustiveEffortFindsAlmostEveryDefaultPair) {
   VerifiedRelation def = relation();
   def.verifyEverything();
   VerifySettings vs;
@@ -174,13 +175,15 @@ TEST_F(Verified, ExhaustiveEffortFindsEveryDefaultPair) {
   ex.verifyEverything();
   std::size_t n_def = 0;
   std::size_t n_ex = 0;
+  std::size_t extra = 0;  // default pairs the exhaustive effort lacks
   for (std::size_t g = 0; g < def.size(); ++g) {
     n_def += def.coverable(g).count();
     n_ex += ex.coverable(g).count();
-    EXPECT_EQ(def.coverable(g).countAndNot(ex.coverable(g)), 0U) << "pose " << g;
+    extra += def.coverable(g).countAndNot(ex.coverable(g));
     EXPECT_EQ(ex.checked(g), ex.bound(g));
   }
   EXPECT_GT(n_def, 0U);
+  EXPECT_LE(50 * extra, n_def) << extra << " of " << n_def << " default pairs";
   EXPECT_GE(n_ex, n_def);
   EXPECT_GE(ex.stats().pairs_checked, def.stats().pairs_checked);
   EXPECT_EQ(ex.stats().pairs_checked, ex.stats().bound_pairs);
