@@ -376,18 +376,19 @@ void VerifiedRelation::runCheck(std::size_t g, int t, const std::vector<Witness>
     // The transport attempt, then the library configurations nearest the target but the last.
     check.covers = from(model.transport());
     const std::size_t n_lib = check.library.size();
-    for (std::size_t k = 0; !check.covers && k + 1 < n_lib; ++k) {
+    const double slack = settings_.slack_fraction;
+    for (std::size_t k = 0; !check.covers && (slack > 0.0 ? k + 1 : k) < n_lib; ++k) {
       check.covers = from(library_->q(check.library[k]));
     }
-    if (check.covers) return;
+    if (check.covers || slack <= 0.0) return;
     // Coverage-radius slack: the focus only has to come within coverage_radius of the point, so
-    // the last attempt aims at a point kSlackFraction * coverage_radius from it towards the base
+    // the last attempt aims at a point slack_fraction * coverage_radius from it towards the base
     // (in the plane of the point's normal), from the last library seed or else the transport.
     Eigen::Vector3d towards = X_WB.translation() - p;
     towards -= towards.dot(n) * n;
     if (towards.norm() < 1e-9) return;
-    target.p_BT = X_BW * (p + kSlackFraction * task_.coverage_radius * towards.normalized() +
-                          task_.standoff * n);
+    target.p_BT =
+        X_BW * (p + slack * task_.coverage_radius * towards.normalized() + task_.standoff * n);
     check.covers = from(n_lib == 0 ? model.transport() : library_->q(check.library.back()));
     return;
   }

@@ -142,7 +142,8 @@ TEST(Settings, StrategiesDeclareTheirOwnRows) {
     return paths;
   };
   EXPECT_EQ(rowsOf("relation", "verified"),
-            (std::set<std::string>{"algorithm.reach_dilation", "algorithm.verify_ik_attempts"}));
+            (std::set<std::string>{"algorithm.reach_dilation", "algorithm.verify_ik_attempts",
+                                   "algorithm.verify_slack"}));
   EXPECT_EQ(rowsOf("selector", "ilp"), std::set<std::string>{"algorithm.ilp_time_limit"});
   EXPECT_EQ(rowsOf("improve", "ilp"), std::set<std::string>{"algorithm.ilp_time_limit"});
   EXPECT_EQ(rowsOf("edges", "birrt_lazy"), rowsOf("edges", "birrt_eager"));

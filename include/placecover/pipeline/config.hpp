@@ -41,8 +41,11 @@ struct AlgorithmConfig {
   bool prune_guards{};       ///< drop redundant guards before edges
   int reach_dilation{};      ///< voxels added to the map's reach bound (relation verified)
   int verify_ik_attempts{};  ///< IK attempts per verified pair (relation verified)
-  bool prune_redundant{};    ///< drop redundant partial solutions
-  double ilp_time_limit{};   ///< s, CBC limit (selector ilp, improve ilp)
+  /// fraction of coverage_radius: where the last IK attempt of a verified pair aims (relation
+  /// verified; 0: at the point)
+  double verify_slack{};
+  bool prune_redundant{};   ///< drop redundant partial solutions
+  double ilp_time_limit{};  ///< s, CBC limit (selector ilp, improve ilp)
   /// joint | tool: edge shortcuts must shorten the joint-space path or the tool path (the
   /// length the tour uses).
   std::string shortcut_cost;

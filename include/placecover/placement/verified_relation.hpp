@@ -82,13 +82,16 @@ struct VerifySettings {
   /// lies within library_radius of the target and whose axis is within the normal tolerance
   /// + 0.3 rad of the wanted one (nearest first, at most min(library_seeds, ik.max_attempts - 1)),
   /// instead of random restarts. The last library seed (or, with none, the transport again) aims
-  /// at the coverage-radius slack instead: a point 0.6 coverage_radius from the target point
-  /// towards the base, in the plane of its normal (a focus there still covers the point).
-  /// 0: no library (the transport attempt and random restarts at the point; the exhaustive
-  /// effort always).
+  /// at the coverage-radius slack instead: a point slack_fraction coverage_radius from the target
+  /// point towards the base, in the plane of its normal (a focus there still covers the point). 0:
+  /// no library (the transport attempt and random restarts at the point; the exhaustive effort
+  /// always).
   std::size_t library_size = 50000;
   double library_radius = 0.1;    ///< m
   std::size_t library_seeds = 2;  ///< library seeds per pair (at most)
+  /// Where the last library seed aims, as a fraction of coverage_radius from the target point
+  /// towards the base (algorithm.verify_slack); 0: at the point itself, as the other seeds.
+  double slack_fraction = 0.6;
   VerifyEffort effort = VerifyEffort::kDefault;
   /// Polled before each pose's checks (thread-safe; may be empty): once it returns true, verify()
   /// checks nothing more (unchecked poses stay unchecked and report no coverable point).

@@ -13,6 +13,11 @@ constexpr SettingRow kVerifiedRows[] = {
     number("algorithm.verify_ik_attempts", "", PLACECOVER_FIELD(algorithm.verify_ik_attempts), 4,
            closed(1, 1000), "IK attempts per verified pose x point pair")
         .verifies(),
+    number("algorithm.verify_slack", "", PLACECOVER_FIELD(algorithm.verify_slack), 0.6,
+           closed(0, 1),
+           "fraction of coverage_radius from the point, towards the base, where the last IK "
+           "attempt of a verified pair aims (0: at the point)")
+        .verifies(),
 };
 constexpr SettingRow kSetCoverRows[] = {
     number("algorithm.ilp_time_limit", "s", PLACECOVER_FIELD(algorithm.ilp_time_limit), 10.0,
