@@ -605,7 +605,7 @@ std::unique_ptr<TimedPath> retime(const std::vector<Eigen::VectorXd>& waypoints,
                                   const TrajectoryTiming& timing) {
   if (timing.method == "trapezoidal") return trapezoidalStops(waypoints, timing.limits);
   if (timing.method != "totg") {
-    bad("retime: unknown method '" + timing.method + "' (expected totg | trapezoidal)");
+    bad("unknown timing method '" + timing.method + "' (expected totg | trapezoidal)");
   }
   TimingOptions options;
   options.fixed_deviations = timing.blend_deviation;

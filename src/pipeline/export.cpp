@@ -29,21 +29,14 @@ SampledTrajectory sampleStoredTrajectory(const StoredTrajectory& stored, double 
                           fmtNum(dt) + " s has more than " + fmtNum(limits::kMaxExportSamples) +
                           " samples (docs/limits.md): use a larger step");
   }
-  motion::TimingLimits limits;
-  limits.max_velocity = stored.max_velocity;
-  limits.max_acceleration = stored.max_acceleration;
-  limits.continuous = stored.continuous;
-  std::unique_ptr<motion::TimedPath> path;
-  if (stored.method == "totg") {
-    motion::TimingOptions options;
-    options.fixed_deviations = stored.blend_deviation;
-    path = motion::timeParameterize(stored.waypoints, limits, options);
-  } else if (stored.method == "trapezoidal") {
-    path = motion::trapezoidalStops(stored.waypoints, limits);
-  } else {
-    throw InvalidArgument("unknown timing method '" + stored.method +
-                          "' (expected totg | trapezoidal)");
-  }
+  motion::TrajectoryTiming timing;
+  timing.method = stored.method;
+  timing.duration_s = stored.duration_s;
+  timing.blend_deviation = stored.blend_deviation;
+  timing.limits.max_velocity = stored.max_velocity;
+  timing.limits.max_acceleration = stored.max_acceleration;
+  timing.limits.continuous = stored.continuous;
+  const std::unique_ptr<motion::TimedPath> path = motion::retime(stored.waypoints, timing);
   const double duration = path->duration();
   if (!(std::abs(duration - stored.duration_s) <= 1e-6 + 1e-9 * stored.duration_s)) {
     throw InvalidArgument(
