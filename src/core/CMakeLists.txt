@@ -1,5 +1,5 @@
 placecover_add_layer(core
-  SOURCES error.cpp rng.cpp log.cpp atomic_file.cpp limits.cpp
+  SOURCES error.cpp rng.cpp log.cpp atomic_file.cpp limits.cpp format.cpp
   PRIVATE_DEPS spdlog::spdlog)
 # placecover/core/version.hpp (kVersion) is generated into the build folder.
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in

@@ -2,21 +2,16 @@
 // (issue 23, docs/robot-config.md "Velocity and acceleration limits").
 
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "placecover/core/error.hpp"
+#include "placecover/core/format.hpp"
 #include "placecover/core/limits.hpp"
 #include "placecover/motion/time_parameterization.hpp"
 
 namespace placecover::motion {
 
 namespace {
-std::string fmtNum(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 // A limit a planning joint can be timed with: finite, > 0 and within the range.
 bool usable(double v, double most) { return std::isfinite(v) && v > 0.0 && v <= most; }
@@ -32,10 +27,11 @@ TimingLimits limitsOf(const robot::RobotModel& model) {
     const robot::Joint& j = model.joints()[static_cast<std::size_t>(
         model.planningJoints()[static_cast<std::size_t>(i)])];
     if (!usable(j.max_velocity, limits::kMaxJointVelocity)) {
-      throw InvalidArgument(
-          "planning joint '" + j.name + "' has no usable velocity limit (URDF <limit velocity=\"" +
-          fmtNum(j.max_velocity) + "\">; set joint_limits." + j.name + ".max_velocity in (0, " +
-          fmtNum(limits::kMaxJointVelocity) + "] in the robot config; docs/robot-config.md)");
+      throw InvalidArgument("planning joint '" + j.name +
+                            "' has no usable velocity limit (URDF <limit velocity=\"" +
+                            formatNumber(j.max_velocity) + "\">; set joint_limits." + j.name +
+                            ".max_velocity in (0, " + formatNumber(limits::kMaxJointVelocity) +
+                            "] in the robot config; docs/robot-config.md)");
     }
     if (!usable(j.max_acceleration, limits::kMaxJointAcceleration)) {
       throw InvalidArgument("planning joint '" + j.name +

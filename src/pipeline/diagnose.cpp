@@ -1,15 +1,10 @@
 #include "placecover/pipeline/diagnose.hpp"
 
-#include <sstream>
+#include "placecover/core/format.hpp"
 
 namespace placecover::pipeline {
 
 namespace {
-std::string fmtNum(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 // "; the targets 'hood', 'roof' are obstacles (...)": a likely cause of invalid guards.
 std::string solidTargetsHint(const std::vector<std::string>& solid) {
@@ -48,7 +43,7 @@ std::string noCoverageReason(const PreparedProblem& p, const PlannerConfig& conf
   if (sol.poses_planned == 0) {
     return "phase 'reachability relation': no target point is reachable from any of the " + poses +
            " according to the map relation (" + sel.relation + ", algorithm.lambda " +
-           fmtNum(config.algorithm.lambda) + "); " + far + ", or lambda is too high";
+           formatNumber(config.algorithm.lambda) + "); " + far + ", or lambda is too high";
   }
   const std::string planned =
       std::to_string(sol.poses_planned) + " placement" + (sol.poses_planned == 1 ? "" : "s");

@@ -1,32 +1,27 @@
 #include "placecover/pipeline/export.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "placecover/core/error.hpp"
+#include "placecover/core/format.hpp"
 #include "placecover/core/limits.hpp"
 #include "placecover/motion/time_parameterization.hpp"
 
 namespace placecover::pipeline {
 
-namespace {
-std::string fmtNum(double v) {
-  std::ostringstream out;
-  out.precision(10);
-  out << v;
-  return out.str();
-}
-}  // namespace
+namespace {}  // namespace
 
 SampledTrajectory sampleStoredTrajectory(const StoredTrajectory& stored, double dt) {
   if (!(dt >= limits::kMinExportStep && dt <= limits::kMaxExportStep)) {
-    throw InvalidArgument("the sampling step must be in [" + fmtNum(limits::kMinExportStep) + ", " +
-                          fmtNum(limits::kMaxExportStep) + "] s (docs/limits.md), got " +
-                          fmtNum(dt));
+    throw InvalidArgument("the sampling step must be in [" +
+                          formatNumber(limits::kMinExportStep, 10) + ", " +
+                          formatNumber(limits::kMaxExportStep, 10) + "] s (docs/limits.md), got " +
+                          formatNumber(dt, 10));
   }
   if (stored.duration_s / dt + 2.0 > limits::kMaxExportSamples) {
-    throw InvalidArgument("a trajectory of " + fmtNum(stored.duration_s) + " s sampled every " +
-                          fmtNum(dt) + " s has more than " + fmtNum(limits::kMaxExportSamples) +
+    throw InvalidArgument("a trajectory of " + formatNumber(stored.duration_s, 10) +
+                          " s sampled every " + formatNumber(dt, 10) + " s has more than " +
+                          formatNumber(limits::kMaxExportSamples, 10) +
                           " samples (docs/limits.md): use a larger step");
   }
   motion::TrajectoryTiming timing;
@@ -42,7 +37,8 @@ SampledTrajectory sampleStoredTrajectory(const StoredTrajectory& stored, double 
     throw InvalidArgument(
         "the trajectory rebuilt from the waypoints, limits and blend "
         "deviations lasts " +
-        fmtNum(duration) + " s, not the stored " + fmtNum(stored.duration_s) + " s");
+        formatNumber(duration, 10) + " s, not the stored " + formatNumber(stored.duration_s, 10) +
+        " s");
   }
   SampledTrajectory out;
   out.index = stored.index;

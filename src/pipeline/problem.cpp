@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "placecover/core/error.hpp"
+#include "placecover/core/format.hpp"
 #include "placecover/core/hash.hpp"
 #include "placecover/core/rng.hpp"
 #include "placecover/core/timer.hpp"
@@ -75,12 +75,6 @@ std::uint64_t environmentHash(const std::vector<collision::EnvironmentMesh>& env
   return h.digest();
 }
 
-std::string fmtNum(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 reachability::BuildSettings buildSettingsOf(const MapConfig& map) {
   reachability::BuildSettings bs;
   bs.resolution = map.resolution;
@@ -141,7 +135,7 @@ void checkMap(const reachability::ReachabilityMap& map, const collision::Collisi
   const double res = map.grid().resolution;
   if (given("resolution") &&
       std::abs(res - wanted.resolution) > 1e-9 * std::max(1.0, wanted.resolution)) {
-    differs("resolution", fmtNum(res), fmtNum(wanted.resolution));
+    differs("resolution", formatNumber(res), formatNumber(wanted.resolution));
   }
   if (given("directions") && map.directions().size() != wanted.directions) {
     differs("directions", std::to_string(map.directions().size()),

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <sstream>
 
 #include "placecover/core/atomic_file.hpp"
 #include "placecover/core/error.hpp"
+#include "placecover/core/format.hpp"
 #include "placecover/core/hash.hpp"
 #include "placecover/core/limits.hpp"
 
@@ -172,17 +172,11 @@ Header readHeader(Reader& r) {
   return h;
 }
 
-std::string fmtNum(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
-
 // Finite numbers where the header holds doubles (NaN passes every "a > b" check unnoticed).
 void checkNumbers(const Reader& r, const Header& h) {
   const MapMetadata& m = h.meta;
   if (!(std::isfinite(m.max_manipulability) && m.max_manipulability >= 0.0)) {
-    r.fail("corrupt header: max manipulability " + fmtNum(m.max_manipulability));
+    r.fail("corrupt header: max manipulability " + formatNumber(m.max_manipulability));
   }
   if (!std::isfinite(m.manipulability.rotation_weight) ||
       !std::isfinite(m.manipulability.joint_limit_k)) {
@@ -198,7 +192,7 @@ void checkNumbers(const Reader& r, const Header& h) {
 void checkGrid(const Reader& r, const Header& h, std::string_view packed) {
   if (!(h.grid.resolution > 0.0) || !std::isfinite(h.grid.resolution) ||
       (h.grid.dims.array() < 0).any()) {
-    r.fail("corrupt header: bad grid (resolution " + fmtNum(h.grid.resolution) + ")");
+    r.fail("corrupt header: bad grid (resolution " + formatNumber(h.grid.resolution) + ")");
   }
   constexpr int kKeyRange = 1 << 21;  // the builder's voxel keys are within +-2^20
   if ((h.grid.min_key.array().abs() > kKeyRange).any() || (h.grid.dims.array() > kKeyRange).any()) {
@@ -206,7 +200,7 @@ void checkGrid(const Reader& r, const Header& h, std::string_view packed) {
   }
   const double dense = static_cast<double>(h.grid.dims.x()) * h.grid.dims.y() * h.grid.dims.z();
   if (dense > static_cast<double>(limits::kMaxVoxels)) {
-    r.fail("corrupt header: a grid of " + fmtNum(dense) + " voxels is above the limit of " +
+    r.fail("corrupt header: a grid of " + formatNumber(dense) + " voxels is above the limit of " +
            std::to_string(limits::kMaxVoxels) + " (docs/limits.md)");
   }
   const std::uint64_t voxels = h.grid.numVoxels();
