@@ -22,7 +22,7 @@ endif()
 
 # Target placecover_python (the CLI is target `placecover`), file placecover.<soabi>.so.
 # NO_EXTRAS: no LTO (slow with one core) and no strip.
-pybind11_add_module(placecover_python MODULE NO_EXTRAS module.cpp plan.cpp config.cpp export.cpp)
+pybind11_add_module(placecover_python MODULE NO_EXTRAS module.cpp plan.cpp solution.cpp config.cpp export.cpp)
 set_target_properties(placecover_python PROPERTIES OUTPUT_NAME placecover
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # thread_limit.hpp: the CLI's --threads (tbb::global_control), shared with the module.
