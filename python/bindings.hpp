@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// Shared pieces of the Python module `placecover` (module.cpp: errors, Robot, Map, Scenario,
-/// settings; plan.cpp: Problem, Solution, plan). docs/python.md is the user's reference.
+/// settings; plan.cpp: Problem, plan; solution.cpp: Solution). docs/python.md is the user's
+/// reference.
 
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
@@ -99,7 +100,8 @@ py::list settingsTable();
 
 /// Binds Robot, Map, Scenario, the error types and the settings functions.
 void bindModels(py::module_& m);
-/// Binds Problem, Solution, PartialSolution, plan() and sample_targets().
+/// Binds Problem, Solution (solution.hpp), PartialSolution, plan(), bound(), evaluate() and
+/// sample_targets().
 void bindPlanning(py::module_& m);
 /// Binds export() (docs/export.md).
 void bindExport(py::module_& m);
