@@ -19,6 +19,8 @@ constexpr NumberRange kJointValueRange{-limits::kMaxJointLimit, limits::kMaxJoin
 constexpr NumberRange kMassRange{0.0, limits::kMaxMass, false, "kg"};
 // The stability margin (m): [0, limits::kMaxLength].
 constexpr NumberRange kMarginRange{0.0, limits::kMaxLength, false, "m"};
+// The tool's footprint width (m): (0, limits::kMaxLength].
+constexpr NumberRange kToolWidthRange{0.0, limits::kMaxLength, true, "m"};
 // Joint limits of `joint_limits` (docs/limits.md) and the scale factors.
 constexpr NumberRange kVelocityRange{0.0, limits::kMaxJointVelocity, true, "rad/s or m/s"};
 constexpr NumberRange kAccelerationRange{0.0, limits::kMaxJointAcceleration, true,
@@ -232,11 +234,12 @@ std::shared_ptr<const robot::RobotModel> loadRobotConfig(const std::filesystem::
   d.base_link = root["base_link"].asString();
 
   const YamlNode tool = root["tool"];
-  tool.allowOnly({"link", "xyz", "rpy", "axis", "geometry"});
+  tool.allowOnly({"link", "xyz", "rpy", "axis", "geometry", "width"});
   d.tool_link = tool["link"].asString();
   d.X_LT = geometry::poseFromXyzRpy(
       tool.getVector3In("xyz", Eigen::Vector3d::Zero(), kCoordinateRange), tool.getRpy("rpy"));
   d.tool_axis_T = tool.getVector3In("axis", Eigen::Vector3d::UnitZ(), kCoordinateRange);
+  if (tool.has("width")) d.tool_width = tool.getDoubleIn("width", 0.0, kToolWidthRange);
   if (tool.has("geometry")) {
     // An extra collision shape of the tool link (so the ACM, the environment checks and the
     // robot hash treat it as link geometry). An unknown link is reported by RobotModel.

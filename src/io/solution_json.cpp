@@ -260,6 +260,11 @@ nlohmann::json partialToJson(const robot::RobotModel& model, const placement::Pa
                                    {"continuous", continuous}};
     out["execution_time_s"] = t.duration_s;
   }
+  if (part.swept.total_area_m2 > 0.0) {
+    out["swept_coverage"] = part.swept.fraction();
+    out["overlap"] = part.swept.overlap();
+    out["uncovered_area_m2"] = part.swept.uncoveredArea();
+  }
   return out;
 }
 }  // namespace
@@ -317,6 +322,20 @@ nlohmann::json planToJson(const pipeline::PreparedProblem& p, const placement::S
     doc["mission"] = missionToJson(sol.mission);
     // With the other wall times (never part of the plan): runtime_s.total does not include it.
     doc["metrics"]["runtime_s"]["mission"] = sol.mission.planning_s;
+  }
+  if (sol.swept.total_area_m2 > 0.0 && p.surface_cells) {
+    // Swept coverage of points mode: a footprint disc stamped at every guard (issue 25).
+    doc["metrics"]["swept_coverage"] = sol.swept.fraction();
+    doc["metrics"]["overlap"] = sol.swept.overlap();
+    doc["metrics"]["uncovered_area_m2"] = sol.swept.uncoveredArea();
+    doc["metrics"]["target_area_m2"] = sol.swept.total_area_m2;
+    doc["metrics"]["runtime_s"]["swept"] = sol.swept_s;
+    doc["coverage_map"] = {{"footprint", "guards"},
+                           {"width_m", sol.swept_width_m},
+                           {"cell_edge_m", p.surface_cells->max_edge},
+                           {"cells", p.surface_cells->size()},
+                           {"subdivisions", p.surface_cells->subdivisions},
+                           {"hits", sol.swept.hits}};
   }
   nlohmann::json targets = nlohmann::json::array();
   for (std::size_t i = 0; i < p.targets->size(); ++i) {

@@ -39,6 +39,47 @@ void planMissionOf(placement::Solution& solution, const PreparedProblem& p,
   solution.mission = mission::planMission(p.validator, p.robot->base(), poses, arm, p.mission,
                                           deriveSeed(p.seed, {kMissionStream}));
 }
+// The footprint width of the swept-coverage figures: the robot config's tool.width, else the
+// disc within which points mode counts a point covered (2 x coverage_radius).
+double footprintWidth(const robot::RobotModel& robot, const PlannerConfig& config) {
+  return robot.toolWidth() > 0.0 ? robot.toolWidth() : 2.0 * config.task.coverage_radius;
+}
+
+// Cuts the problem's target surface into cells of an eighth of the footprint width (at most
+// 200 000 cells), unless @p p already has the cells for that width.
+void attachSurfaceCells(PreparedProblem& p, const Problem& problem, const PlannerConfig& config) {
+  const double width = footprintWidth(*p.robot, config);
+  if (problem.target_surface.empty()) {
+    p.surface_cells.reset();
+    p.footprint_width = width;
+    return;
+  }
+  if (p.surface_cells && p.footprint_width == width) return;
+  p.surface_cells = std::make_shared<const coverage::SurfaceCells>(
+      coverage::surfaceCells(problem.target_surface, width / 8.0));
+  p.footprint_width = width;
+}
+
+// The swept-coverage figures of points mode (issue 25): a footprint disc of the tool width
+// stamped at every guard's focus, per partial solution and in total (after the plan).
+void sweptCoverageOf(placement::Solution& solution, const PreparedProblem& p) {
+  if (!p.surface_cells) return;
+  Stopwatch watch;
+  coverage::FootprintSettings fs;
+  fs.width = p.footprint_width;
+  fs.max_normal_offset = 0.5 * p.footprint_width;
+  std::vector<coverage::FootprintPass> all;
+  for (auto& part : solution.partials) {
+    std::vector<coverage::FootprintPass> stamps;
+    for (const auto& g : part.plan.guards) stamps.push_back({g.p_W});
+    part.swept = coverage::sweptCoverage(*p.surface_cells, stamps, fs);
+    part.swept.hits.clear();
+    all.insert(all.end(), stamps.begin(), stamps.end());
+  }
+  solution.swept = coverage::sweptCoverage(*p.surface_cells, all, fs);
+  solution.swept_width_m = p.footprint_width;
+  solution.swept_s = watch.seconds();
+}
 }  // namespace
 
 placement::CombinedSettings combinedSettings(const PlannerConfig& c) {
@@ -266,6 +307,7 @@ PreparedProblem prepare(const Problem& problem, const PlannerConfig& config,
       prepareQuery(p, candidatePoses(problem), nullptr, config.seed, problem.source);
   p.mission = problem.mission;
   p.targets = targetsOf(problem, config);
+  attachSurfaceCells(p, problem, config);
   attachMap(p, problem, config.map, options.status);
   p.prepare_seconds = total.seconds();
   return p;
@@ -277,6 +319,7 @@ PreparedProblem reseed(const PreparedProblem& prepared, const Problem& problem,
   p.seed = config.seed;
   p.mission = problem.mission;
   p.targets = targetsOf(problem, config);
+  attachSurfaceCells(p, problem, config);
   return p;
 }
 
@@ -331,6 +374,7 @@ placement::Solution plan(const PreparedProblem& p, const PlannerConfig& config,
   timing.wrap_continuous = config.algorithm.continuous_joints == "wrap";
   timeSolution(solution, *p.validator, p.timing_limits, timing, p.targets.get());
   planMissionOf(solution, p, config);
+  sweptCoverageOf(solution, p);
   return solution;
 }
 

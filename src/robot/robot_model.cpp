@@ -354,6 +354,7 @@ void RobotModel::resolveTool(const RobotDescription& d) {
 
 void RobotModel::resolveMisc(const RobotDescription& d) {
   base_ = d.base;
+  tool_width_ = d.tool_width;
   for (const auto& [a, b] : d.disabled_collisions) {
     const int ia = linkIndex(a);
     const int ib = linkIndex(b);

@@ -362,5 +362,27 @@ TEST(RobotConfigErrors, BadToolGeometry) {
             ": key 'tool.geometry': expected a mapping with one of 'box', 'cylinder' or 'sphere'");
 }
 
+TEST(RobotConfig, ToolWidth) {
+  TempDir dir;
+  dir.write("two.urdf", urdf());
+  EXPECT_DOUBLE_EQ(loadRobotConfig(dir.write("robot.yaml", kConfig))->toolWidth(), 0.0);
+  const std::string tool = "axis: [1, 0, 0]}";
+  int n = 0;
+  auto config = [&](const std::string& width) {
+    std::string cfg = kConfig;
+    cfg.replace(cfg.find(tool), tool.size(), "axis: [1, 0, 0], width: " + width + "}");
+    return dir.write("w" + std::to_string(n++) + ".yaml", cfg);
+  };
+  const auto model = loadRobotConfig(config("0.3"));
+  EXPECT_DOUBLE_EQ(model->toolWidth(), 0.3);
+  // Not part of the hash: the width changes no kinematics or geometry (no map is rebuilt).
+  EXPECT_EQ(model->hash(), loadRobotConfig(dir.write("robot.yaml", kConfig))->hash());
+  for (const std::string bad : {"0", "-0.1", "nan", "[1]"}) {
+    const auto c = config(bad);
+    EXPECT_NE(errorOf(c).find(c.string() + ": key 'tool.width'"), std::string::npos)
+        << bad << ": " << errorOf(c);
+  }
+}
+
 }  // namespace
 }  // namespace placecover::io

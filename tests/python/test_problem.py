@@ -24,10 +24,13 @@ def test_plan_a_problem_from_numpy(table_problem, small_solution):
     assert sol.candidate_poses.shape == (4, 3)
     doc = json.loads(sol.to_json())
     reference = small_solution.to_dict()
-    # The Scenario document without `scenario` and `inputs` (no files), with `problem`.
-    assert set(doc) == (set(reference) - {"scenario", "inputs"}) | {"problem"}
-    assert set(doc["metrics"]) == set(reference["metrics"])
-    assert set(doc["partial_solutions"][0]) == set(reference["partial_solutions"][0])
+    # The Scenario document without `scenario` and `inputs` (no files), with `problem`; a problem
+    # of target points has no target surface, so no swept coverage (docs/solution-format.md).
+    swept = {"swept_coverage", "overlap", "uncovered_area_m2", "target_area_m2"}
+    assert set(doc) == (set(reference) - {"scenario", "inputs", "coverage_map"}) | {"problem"}
+    assert "coverage_map" in reference and swept <= set(reference["metrics"])
+    assert set(doc["metrics"]) == set(reference["metrics"]) - swept
+    assert set(doc["partial_solutions"][0]) == set(reference["partial_solutions"][0]) - swept
     assert set(flat(doc["config"])) == {row["path"] for row in pc.settings()}
     assert doc["problem"]["robot"] == "humanoid" and doc["problem"]["seed"] == 3
     assert doc["metrics"]["covered_points"] == len(sol.covered)

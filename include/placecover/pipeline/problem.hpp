@@ -13,6 +13,7 @@
 #include "placecover/collision/collision_model.hpp"
 #include "placecover/constraints/state_validator.hpp"
 #include "placecover/coverage/coverage_types.hpp"
+#include "placecover/coverage/swept_coverage.hpp"
 #include "placecover/geometry/mesh.hpp"
 #include "placecover/mission/mission.hpp"
 #include "placecover/motion/time_parameterization.hpp"
@@ -93,6 +94,11 @@ struct PreparedQuery {
   std::shared_ptr<const coverage::TargetPoints> targets;
   std::uint64_t seed = 1;
   mission::MissionSpec mission;  ///< Problem::mission
+  /// Problem::target_surface cut into cells for the swept-coverage figures (null: no surface),
+  /// and the footprint width they were cut for (m; robot config tool.width, else 2 x
+  /// coverage_radius).
+  std::shared_ptr<const coverage::SurfaceCells> surface_cells;
+  double footprint_width = 0.0;
 };
 
 /// A world and a query: everything plan() needs, built once and shared read-only.

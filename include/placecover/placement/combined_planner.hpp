@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "placecover/coverage/coverage_planner.hpp"
+#include "placecover/coverage/swept_coverage.hpp"
 #include "placecover/mission/mission.hpp"
 #include "placecover/motion/time_parameterization.hpp"
 #include "placecover/placement/reachability_relation.hpp"
@@ -65,6 +66,9 @@ struct PartialSolution {
   /// The time parameterisation of plan.trajectory (set after planning by the pipeline's timing
   /// step, pipeline/timing.hpp; method empty: not timed).
   motion::TrajectoryTiming timing;
+  /// The area this partial solution's tool footprint covers (pipeline::plan after the timing
+  /// step; total_area_m2 0: not computed, no target surface; hits left empty).
+  coverage::SweptCoverage swept;
 };
 
 /// What the verified relation and its selector did (mode best).
@@ -108,6 +112,12 @@ struct Solution {
   /// The mission over the partial solutions (pipeline::plan, after timing; planned = false
   /// when the robot has no base model or mode paper without a scenario `mission:` section).
   mission::Mission mission;
+  /// The area all partial solutions' tool footprints cover (hits per cell of the prepared
+  /// problem's surface cells; total_area_m2 0: not computed), with the footprint width (m) and
+  /// the wall time of computing it (s).
+  coverage::SweptCoverage swept;
+  double swept_width_m = 0.0;
+  double swept_s = 0.0;
   SelectionReport selection;
   /// The run was stopped early (CombinedProgress::should_stop): the partial solutions are the
   /// ones finished before the stop.

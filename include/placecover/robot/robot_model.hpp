@@ -109,6 +109,9 @@ struct RobotDescription {
   std::string tool_link;
   Eigen::Isometry3d X_LT = Eigen::Isometry3d::Identity();
   Eigen::Vector3d tool_axis_T = Eigen::Vector3d::UnitZ();
+  /// m: the tool's footprint across its pass (robot config `tool.width`; 0: not given; not part
+  /// of hash(): only the swept-coverage figures use it).
+  double tool_width = 0.0;
   std::vector<std::string> planning_joints;
   std::vector<std::pair<std::string, double>> locked_values;  ///< non-planning joint values
   std::vector<JointCoupling> couplings;
@@ -200,6 +203,8 @@ class RobotModel {
   AcmMode acmMode() const { return acm_mode_; }
   /// How the base moves between placements (robot config `base:`; kNone when not given).
   const BaseModel& base() const { return base_; }
+  /// The tool's footprint width (m, robot config `tool.width`; 0 when not given).
+  double toolWidth() const { return tool_width_; }
   /// Factors in (0, 1] on the joints' velocity and acceleration limits (motion::limitsOf).
   double velocityScale() const { return velocity_scale_; }
   double accelerationScale() const { return acceleration_scale_; }
@@ -235,6 +240,7 @@ class RobotModel {
   double total_mass_ = 0.0;
   AcmMode acm_mode_ = AcmMode::kSampled;
   BaseModel base_;
+  double tool_width_ = 0.0;
   double velocity_scale_ = 1.0;
   double acceleration_scale_ = 1.0;
   std::uint64_t hash_ = 0;
