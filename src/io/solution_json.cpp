@@ -272,9 +272,13 @@ nlohmann::json missionToJson(const mission::Mission& m) {
   for (const auto& l : m.legs) {
     nlohmann::json path = nlohmann::json::array();
     for (const auto& q : l.leg.path) path.push_back(pose2(q));
-    nlohmann::json leg = {{"from", l.from},          {"to", l.to},
-                          {"motion", m.motion},      {"status", mission::toString(l.leg.status)},
-                          {"path", std::move(path)}, {"length_m", l.leg.length_m},
+    nlohmann::json leg = {{"from", l.from},
+                          {"to", l.to},
+                          {"motion", m.motion},
+                          {"status", mission::toString(l.leg.status)},
+                          {"path", std::move(path)},
+                          {"path_time_s", l.leg.path_time_s},
+                          {"length_m", l.leg.length_m},
                           {"time_s", l.leg.time_s}};
     if (!l.leg.found()) leg["time_s"] = nullptr;
     legs.push_back(std::move(leg));

@@ -94,6 +94,15 @@ BaseLeg reversed(const BaseLeg& leg) {
   BaseLeg r = leg;
   std::reverse(r.waypoints.begin(), r.waypoints.end());
   std::reverse(r.path.begin(), r.path.end());
+  // Driven backwards in time: the profiles of a symmetric model are symmetric.
+  r.path_time_s.clear();
+  for (auto t = leg.path_time_s.rbegin(); t != leg.path_time_s.rend(); ++t) {
+    r.path_time_s.push_back(leg.time_s - *t);
+  }
+  if (!r.path_time_s.empty()) {
+    r.path_time_s.front() = 0.0;
+    r.path_time_s.back() = leg.time_s;
+  }
   return r;
 }
 
@@ -347,12 +356,10 @@ BaseLeg BasePlanner::plan(const Pose2& a, const Pose2& b, std::uint64_t seed) {
     leg.waypoints = std::move(w);
   }
   const MotionModel& model = *m.model;
-  leg.path = {a};
-  for (std::size_t i = 1; i < leg.waypoints.size(); ++i) {
-    model.sample(leg.waypoints[i - 1], leg.waypoints[i], m.settings.path_step, 1.0, leg.path);
-  }
+  model.sampleTimed(leg.waypoints, m.settings.path_step, 1.0, leg.path, leg.path_time_s);
   leg.length_m = model.pathLength(leg.waypoints);
   leg.time_s = model.pathTime(leg.waypoints);
+  leg.path_time_s.back() = leg.time_s;  // the same number as time_s, not its rounding
   return leg;
 }
 

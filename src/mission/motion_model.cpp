@@ -208,72 +208,108 @@ double MotionModel::lowerBound(const Pose2& a, const Pose2& b) const {
   return restToRestTime(length(a, b), base_.max_speed, base_.max_acceleration);
 }
 
-void MotionModel::sample(const Pose2& a, const Pose2& b, double step, double radius,
-                         std::vector<Pose2>& out) const {
+namespace {
+
+// Where a sampled pose lies on its curve, for timing it: holonomic: `offset` = the fraction of
+// the segment; diff drive: `piece` 0 / 1 / 2 = first turn (rad) / drive (m) / last turn (rad) and
+// `offset` into it; car: `piece` = the index of the curve's piece (carPieces) and `offset` (m)
+// into it, or the piece count with offset 0 for a curve of zero length.
+struct Mark {
+  int piece = 0;
+  double offset = 0.0;
+};
+
+int stepCount(double amount, double per) {
+  return std::max(1, static_cast<int>(std::ceil(std::abs(amount) / per - 1e-9)));
+}
+
+// Time (s) at which a rest-to-rest motion over @p total (m, as restToRestTime) has covered @p x.
+double restToRestTimeAt(double x, double total, double speed, double acceleration) {
+  x = std::clamp(x, 0.0, total);
+  if (acceleration <= 0.0) return x / speed;
+  const double t_total = restToRestTime(total, speed, acceleration);
+  const double ramp =
+      total >= speed * speed / acceleration ? 0.5 * speed * speed / acceleration : 0.5 * total;
+  if (x <= ramp) return std::sqrt(2.0 * x / acceleration);
+  if (x >= total - ramp) return t_total - std::sqrt(2.0 * (total - x) / acceleration);
+  return speed / acceleration + (x - ramp) / speed;
+}
+
+// The poses along the curve a -> b (a excluded, b included; see MotionModel::sample), and with
+// @p marks where each lies on the curve.
+void sampleCurve(const MotionModel& model, const Pose2& a, const Pose2& b, double step,
+                 double radius, std::vector<Pose2>& out, std::vector<Mark>* marks) {
+  const robot::BaseModel& base = model.base();
   const double yaw_step = step / std::max(radius, 1e-3);
-  const auto steps = [](double amount, double per) {
-    return std::max(1, static_cast<int>(std::ceil(std::abs(amount) / per - 1e-9)));
+  const auto mark = [marks](int piece, double offset) {
+    if (marks != nullptr) marks->push_back({piece, offset});
   };
-  if (base_.motion == robot::BaseMotion::kHolonomic) {
+  if (base.motion == robot::BaseMotion::kHolonomic) {
     const double d = std::hypot(b.x() - a.x(), b.y() - a.y());
     const double turn = robot::JointSpace::wrapAngle(b.z() - a.z());
-    const int n = std::max(steps(d, step), steps(turn, yaw_step));
+    const int n = std::max(stepCount(d, step), stepCount(turn, yaw_step));
     for (int k = 1; k <= n; ++k) {
       const double s = static_cast<double>(k) / n;
       out.emplace_back(a.x() + s * (b.x() - a.x()), a.y() + s * (b.y() - a.y()),
                        robot::JointSpace::wrapAngle(a.z() + s * turn));
+      mark(0, s);
     }
     out.back() = b;
     return;
   }
-  if (base_.motion == robot::BaseMotion::kDiffDrive) {
+  if (base.motion == robot::BaseMotion::kDiffDrive) {
     const TurnDriveTurn t = turnDriveTurn(a, b);
     if (t.turn1 != 0.0) {
-      const int n = steps(t.turn1, yaw_step);
+      const int n = stepCount(t.turn1, yaw_step);
       for (int k = 1; k <= n; ++k) {
         out.emplace_back(a.x(), a.y(), robot::JointSpace::wrapAngle(a.z() + t.turn1 * k / n));
+        mark(0, std::abs(t.turn1) * k / n);
       }
     }
     if (t.distance > 0.0) {
-      const int n = steps(t.distance, step);
+      const int n = stepCount(t.distance, step);
       for (int k = 1; k <= n; ++k) {
         const double s = static_cast<double>(k) / n;
         out.emplace_back(a.x() + s * (b.x() - a.x()), a.y() + s * (b.y() - a.y()), t.heading);
+        mark(1, s * t.distance);
       }
     }
-    const int n = steps(t.turn2, yaw_step);
+    const int n = stepCount(t.turn2, yaw_step);
     const Pose2 c(b.x(), b.y(), t.heading);
     for (int k = 1; k <= n; ++k) {
       out.emplace_back(c.x(), c.y(), robot::JointSpace::wrapAngle(c.z() + t.turn2 * k / n));
+      mark(2, std::abs(t.turn2) * k / n);
     }
     out.back() = b;
     return;
   }
   // Car: sampled per piece of the curve, so that no two consecutive poses straddle a cusp or a
   // change of curvature.
-  const auto& space = impl_->space;
+  const auto& space = model.impl().space;
   ompl::base::ScopedState<SE2StateSpace> sa(space), sb(space), s(space);
   setState(a, sa.get());
   setState(b, sb.get());
   std::vector<Piece> pieces;
-  carPieces(*this, a, b, pieces);
+  carPieces(model, a, b, pieces);
   double total = 0.0;
   for (const Piece& p : pieces) total += std::abs(p.length);
   if (!(total > 0.0)) {
     out.push_back(b);
+    mark(static_cast<int>(pieces.size()), 0.0);
     return;
   }
-  const double r = base_.turning_radius;
+  const double r = base.turning_radius;
   bool first = true;
   ReedsSheppStateSpace::ReedsSheppPath rs_path;
   DubinsStateSpace::DubinsPath dubins_path;
   double done = 0.0;
-  for (const Piece& p : pieces) {
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const Piece& p = pieces[i];
     const double len = std::abs(p.length);
-    const int n = std::max(steps(len, step), p.arc ? steps(len / r, yaw_step) : 1);
+    const int n = std::max(stepCount(len, step), p.arc ? stepCount(len / r, yaw_step) : 1);
     for (int k = 1; k <= n; ++k) {
       const double t = std::min(1.0, (done + len * k / n) / total);
-      if (base_.reverse) {
+      if (base.reverse) {
         dynamic_cast<const ReedsSheppStateSpace*>(space.get())
             ->interpolate(sa.get(), sb.get(), t, first, rs_path, s.get());
       } else {
@@ -281,10 +317,120 @@ void MotionModel::sample(const Pose2& a, const Pose2& b, double step, double rad
             ->interpolate(sa.get(), sb.get(), t, first, dubins_path, s.get());
       }
       out.push_back(getState(s.get()));
+      mark(static_cast<int>(i), len * k / n);
     }
     done += len;
   }
   out.back() = b;
+}
+
+// The start time (s) of every car piece under carTime's profile, and with @p at the time of
+// (piece, offset): rest to rest per direction of travel, the arcs' slow-down spread along them.
+// Entry pieces.size() is the total.
+struct CarClock {
+  CarClock(const robot::BaseModel& base, const std::vector<Piece>& pieces) : base_(base) {
+    const double v = base.max_speed;
+    const double v_arc = std::min(v, base.max_yaw_rate * base.turning_radius);
+    slow_ = v_arc < v ? 1.0 / v_arc - 1.0 / v : 0.0;
+    double t = 0.0;
+    for (std::size_t i = 0; i < pieces.size();) {
+      const int sign = pieces[i].length < 0.0 ? -1 : 1;
+      std::size_t j = i;
+      double run = 0.0;
+      while (j < pieces.size() && (pieces[j].length < 0.0 ? -1 : 1) == sign) {
+        run += std::abs(pieces[j].length);
+        ++j;
+      }
+      double x = 0.0, extra = 0.0;
+      for (std::size_t k = i; k < j; ++k) {
+        info_.push_back({t, run, x, extra, pieces[k].arc});
+        x += std::abs(pieces[k].length);
+        if (pieces[k].arc) extra += std::abs(pieces[k].length) * slow_;
+      }
+      t += restToRestTime(run, v, base.max_acceleration) + extra;
+      i = j;
+    }
+    total_ = t;
+  }
+  double at(const Mark& m) const {
+    if (m.piece >= static_cast<int>(info_.size())) return total_;
+    const Info& p = info_[static_cast<std::size_t>(m.piece)];
+    return p.run_start +
+           restToRestTimeAt(p.x + m.offset, p.run, base_.max_speed, base_.max_acceleration) +
+           p.extra + (p.arc ? m.offset * slow_ : 0.0);
+  }
+
+ private:
+  struct Info {
+    double run_start, run, x, extra;  // run start time, run length, offset in run, slow-down
+    bool arc;
+  };
+  const robot::BaseModel& base_;
+  std::vector<Info> info_;
+  double slow_ = 0.0;
+  double total_ = 0.0;
+};
+
+}  // namespace
+
+void MotionModel::sample(const Pose2& a, const Pose2& b, double step, double radius,
+                         std::vector<Pose2>& out) const {
+  sampleCurve(*this, a, b, step, radius, out, nullptr);
+}
+
+void MotionModel::sampleTimed(const std::vector<Pose2>& waypoints, double step, double radius,
+                              std::vector<Pose2>& poses, std::vector<double>& times) const {
+  poses.clear();
+  times.clear();
+  if (waypoints.empty()) return;
+  poses.push_back(waypoints.front());
+  times.push_back(0.0);
+  std::vector<Mark> marks;
+  if (base_.motion == robot::BaseMotion::kCar) {
+    std::vector<Piece> pieces;
+    for (std::size_t i = 1; i < waypoints.size(); ++i) {
+      const auto first_piece = static_cast<int>(pieces.size());
+      const std::size_t from = marks.size();
+      sampleCurve(*this, waypoints[i - 1], waypoints[i], step, radius, poses, &marks);
+      carPieces(*this, waypoints[i - 1], waypoints[i], pieces);
+      for (std::size_t k = from; k < marks.size(); ++k) marks[k].piece += first_piece;
+    }
+    const CarClock clock(base_, pieces);
+    for (const Mark& m : marks) times.push_back(clock.at(m));
+    return;
+  }
+  const double v = base_.max_speed;
+  const double acc = base_.max_acceleration;
+  double t0 = 0.0;
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    const Pose2& a = waypoints[i - 1];
+    const Pose2& b = waypoints[i];
+    marks.clear();
+    sampleCurve(*this, a, b, step, radius, poses, &marks);
+    if (base_.motion == robot::BaseMotion::kHolonomic) {
+      const double d = std::hypot(b.x() - a.x(), b.y() - a.y());
+      const double turn = std::abs(robot::JointSpace::wrapAngle(b.z() - a.z()));
+      const bool drive = restToRestTime(d, v, acc) >= turn / base_.max_yaw_rate;
+      for (const Mark& m : marks) {
+        times.push_back(t0 + (drive ? restToRestTimeAt(m.offset * d, d, v, acc)
+                                    : m.offset * turn / base_.max_yaw_rate));
+      }
+    } else {
+      const TurnDriveTurn tdt = turnDriveTurn(a, b);
+      const double turn1 = std::abs(tdt.turn1) / base_.max_yaw_rate;
+      const double drive = restToRestTime(tdt.distance, v, acc);
+      for (const Mark& m : marks) {
+        if (m.piece == 0) {
+          times.push_back(t0 + m.offset / base_.max_yaw_rate);
+        } else if (m.piece == 1) {
+          times.push_back(t0 + turn1 + restToRestTimeAt(m.offset, tdt.distance, v, acc));
+        } else {
+          times.push_back(t0 + turn1 + drive + m.offset / base_.max_yaw_rate);
+        }
+      }
+    }
+    t0 += pathTime({a, b});
+  }
 }
 
 }  // namespace placecover::mission

@@ -153,6 +153,38 @@ TEST(MotionModel, CarCurvesRespectTheTurningRadius) {
   EXPECT_GT(dubins.length({0, 0, 0}, {-1, 0, 0}), 2.0 * M_PI);
 }
 
+// sampleTimed: the poses of sample(), times from 0 to pathTime() that never decrease, and no
+// faster than the model allows between two poses (turns too, except holonomic).
+TEST(MotionModel, SampleTimedFollowsTheSpeedLimits) {
+  const std::vector<Pose2> w{{0, 0, 0}, {1.5, 0.4, 1.0}, {1.0, 2.0, -2.5}, {-0.5, 1.0, 0.3}};
+  for (const auto& [motion, reverse] : {std::pair{robot::BaseMotion::kHolonomic, true},
+                                        {robot::BaseMotion::kDiffDrive, true},
+                                        {robot::BaseMotion::kCar, true},
+                                        {robot::BaseMotion::kCar, false}}) {
+    const robot::BaseModel b = baseOf(motion, reverse);
+    const MotionModel m(b);
+    std::vector<Pose2> poses, expected{w.front()};
+    std::vector<double> times;
+    m.sampleTimed(w, 0.05, 1.0, poses, times);
+    for (std::size_t i = 1; i < w.size(); ++i) m.sample(w[i - 1], w[i], 0.05, 1.0, expected);
+    ASSERT_EQ(poses.size(), expected.size());
+    ASSERT_EQ(times.size(), poses.size());
+    EXPECT_EQ(times.front(), 0.0);
+    EXPECT_NEAR(times.back(), m.pathTime(w), 1e-9);
+    for (std::size_t k = 1; k < poses.size(); ++k) {
+      EXPECT_EQ(poses[k], expected[k]);
+      const double dt = times[k] - times[k - 1];
+      ASSERT_GE(dt, 0.0) << "sample " << k;
+      const double d = (poses[k].head<2>() - poses[k - 1].head<2>()).norm();
+      const double turn = std::abs(std::remainder(poses[k].z() - poses[k - 1].z(), 2 * M_PI));
+      EXPECT_LE(d, b.max_speed * dt * (1 + 1e-9) + 1e-12) << "sample " << k;
+      if (motion != robot::BaseMotion::kHolonomic) {
+        EXPECT_LE(turn, b.max_yaw_rate * dt * 1.01 + 1e-9) << "sample " << k;
+      }
+    }
+  }
+}
+
 // Every sampled pose of the leg is valid with the robot in its transport configuration.
 void expectValidLeg(const constraints::StateValidator& v, const BaseLeg& leg) {
   constraints::ValidatorData data(v);
@@ -194,6 +226,16 @@ TEST_P(LegTest, GoesAroundTheWall) {
   expectValidLeg(*v, leg);
   EXPECT_GE(leg.time_s, model->lowerBound(a, b));
   EXPECT_GT(leg.length_m, 4.0);  // around the wall's end at |y| = 2
+  ASSERT_EQ(leg.path_time_s.size(), leg.path.size());
+  EXPECT_EQ(leg.path_time_s.front(), 0.0);
+  EXPECT_EQ(leg.path_time_s.back(), leg.time_s);
+  EXPECT_TRUE(std::is_sorted(leg.path_time_s.begin(), leg.path_time_s.end()));
+  if (model->symmetric()) {  // reversed in time as well
+    const BaseLeg back = reversed(leg);
+    EXPECT_EQ(back.path_time_s.front(), 0.0);
+    EXPECT_EQ(back.path_time_s.back(), leg.time_s);
+    EXPECT_TRUE(std::is_sorted(back.path_time_s.begin(), back.path_time_s.end()));
+  }
   if (base.motion == robot::BaseMotion::kCar) {
     expectCarPath(leg.path, base.turning_radius, base.reverse);
   }

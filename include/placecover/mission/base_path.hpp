@@ -59,6 +59,15 @@ class MotionModel {
   /// travel of the base origin and at most @p step / @p radius rad of yaw between two of them.
   void sample(const Pose2& a, const Pose2& b, double step, double radius,
               std::vector<Pose2>& out) const;
+  /// The poses along the waypoints' curves (waypoints.front(), then sample() of each curve) in
+  /// @p poses, and in @p times the time (s, 0 at the first pose) at which the base passes each
+  /// under the profile time() and pathTime() assume: holonomic and diff drive rest to rest per
+  /// curve (translation rest to rest, turns at max_yaw_rate; a holonomic curve whose turn takes
+  /// longer turns at max_yaw_rate throughout), a car rest to rest per direction of travel with
+  /// the arcs' slow-down spread evenly along them. The last time is pathTime(waypoints) up to
+  /// rounding. Times never decrease.
+  void sampleTimed(const std::vector<Pose2>& waypoints, double step, double radius,
+                   std::vector<Pose2>& poses, std::vector<double>& times) const;
 
   struct Impl;  ///< OMPL spaces (src/mission only)
   const Impl& impl() const { return *impl_; }
@@ -96,6 +105,9 @@ struct BaseLeg {
   LegStatus status = LegStatus::kFailed;
   std::vector<Pose2> waypoints;  ///< from, ..., to (curves of the motion model between them)
   std::vector<Pose2> path;       ///< sampled at <= path_step m (from and to included)
+  /// s from the leg's start at which the base passes each pose of path (MotionModel::sampleTimed;
+  /// 0 first, time_s last)
+  std::vector<double> path_time_s;
   double length_m = 0.0;
   double time_s = 0.0;
   std::uint64_t samples = 0;  ///< random samples of the search
