@@ -34,6 +34,14 @@ RunMetrics runMetrics(const placement::Solution& sol, std::uint64_t seed, double
     m.edges_planned += part.plan.edges_planned;
     m.edges_all_pairs += part.plan.edges_all_pairs;
   }
+  if (sol.mission.planned) {
+    m.has_mission = true;
+    m.mission_setup_time_s = sol.mission.setup_time_s;
+    m.mission_travel_time_s = sol.mission.base_travel_time_s;
+    m.mission_arm_time_s = sol.mission.arm_time_s;
+    m.mission_total_time_s = sol.mission.total_time_s;
+    m.mission_legs_planned = static_cast<double>(sol.mission.pairs_planned);
+  }
   m.placements_at_coverage = m.partial_solutions;
   for (std::size_t k = 0; k < m.coverage_after.size(); ++k) {
     if (m.coverage_after[k] >= coverage_target - 1e-12) {
@@ -74,12 +82,25 @@ const std::vector<std::pair<std::string, double RunMetrics::*>>& boundFields() {
   return fields;
 }
 
+const std::vector<std::pair<std::string, double RunMetrics::*>>& missionFields() {
+  static const std::vector<std::pair<std::string, double RunMetrics::*>> fields = {
+      {"mission_setup_time_s", &RunMetrics::mission_setup_time_s},
+      {"mission_travel_time_s", &RunMetrics::mission_travel_time_s},
+      {"mission_arm_time_s", &RunMetrics::mission_arm_time_s},
+      {"mission_total_time_s", &RunMetrics::mission_total_time_s},
+      {"mission_legs_planned", &RunMetrics::mission_legs_planned}};
+  return fields;
+}
+
 std::vector<std::pair<std::string, double RunMetrics::*>> fieldsOf(
     const std::vector<RunMetrics>& runs) {
   auto fields = metricFields();
   const bool bound = !runs.empty() && std::all_of(runs.begin(), runs.end(),
                                                   [](const auto& r) { return r.has_bound; });
   if (bound) fields.insert(fields.end(), boundFields().begin(), boundFields().end());
+  const bool mission = !runs.empty() && std::all_of(runs.begin(), runs.end(),
+                                                    [](const auto& r) { return r.has_mission; });
+  if (mission) fields.insert(fields.end(), missionFields().begin(), missionFields().end());
   return fields;
 }
 

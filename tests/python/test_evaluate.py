@@ -14,6 +14,11 @@ TIME_COLUMNS = {"runtime_total_s", "runtime_reachability_s", "runtime_guard_samp
                 "runtime_trajectory_planning_s", "runtime_tsp_s", "runtime_verification_s"}
 
 
+# Mission columns of runs.csv and metrics of summary.json (docs/python.md, placecover evaluate).
+MISSION_METRICS = ("mission_setup_time_s", "mission_travel_time_s", "mission_arm_time_s",
+                   "mission_total_time_s", "mission_legs_planned")
+
+
 def figures(text):
     """runs.csv rows without the timing columns."""
     rows = list(csv.DictReader(io.StringIO(text)))
@@ -41,6 +46,16 @@ def test_evaluate_equals_the_cli(small_scenario, cli_evaluation):
     assert ev.summary["fig7"] == summary["fig7"]
     for name in ("partial_solutions", "guards", "coverage", "path_length_m"):
         assert ev.metrics[name] == summary["metrics"][name], name
+    # The mission figures (the humanoid has a base model: mode best plans a mission per run).
+    for name in MISSION_METRICS:
+        assert ev.metrics[name] == summary["metrics"][name], name
+        assert name in cli_rows[0], name
+    m = ev.metrics
+    total = sum(m[k]["mean"] for k in ("mission_setup_time_s", "mission_travel_time_s",
+                                       "mission_arm_time_s"))
+    assert m["mission_total_time_s"]["mean"] == pytest.approx(total, rel=1e-9)
+    assert m["mission_arm_time_s"]["mean"] > 0 and m["mission_legs_planned"]["mean"] >= 1
+    assert all(m[k]["std"] >= 0 for k in MISSION_METRICS)
 
 
 def test_evaluate_save_writes_the_cli_files(small_scenario, tmp_path):

@@ -43,6 +43,12 @@ struct RunMetrics {
   double bound_at_coverage = 0;  ///< fewest placements found for the coverage target
   double bound_gap = 0;          ///< partial_solutions - bound_lower
   double bound_coverable_points = 0;
+  bool has_mission = false;            ///< a mission was planned (the fields below are set)
+  double mission_setup_time_s = 0;     ///< Mission::setup_time_s
+  double mission_travel_time_s = 0;    ///< Mission::base_travel_time_s
+  double mission_arm_time_s = 0;       ///< Mission::arm_time_s
+  double mission_total_time_s = 0;     ///< Mission::total_time_s
+  double mission_legs_planned = 0;     ///< Mission::pairs_planned (base legs the lazy tour planned)
   std::vector<double> coverage_after;  ///< coverage after partial solution k (k = 1, 2, ...)
   std::vector<double> elapsed_after;   ///< planner time (s) after partial solution k
 };
@@ -56,7 +62,10 @@ RunMetrics runMetrics(const placement::Solution& sol, std::uint64_t seed,
 const std::vector<std::pair<std::string, double RunMetrics::*>>& metricFields();
 /// The bound metrics (present when every run has_bound).
 const std::vector<std::pair<std::string, double RunMetrics::*>>& boundFields();
-/// metricFields(), plus boundFields() when every run of @p runs has a bound.
+/// The mission metrics (present when every run has_mission).
+const std::vector<std::pair<std::string, double RunMetrics::*>>& missionFields();
+/// metricFields(), plus boundFields() when every run of @p runs has a bound, plus
+/// missionFields() when every run has a mission.
 std::vector<std::pair<std::string, double RunMetrics::*>> fieldsOf(
     const std::vector<RunMetrics>& runs);
 
