@@ -38,13 +38,15 @@ std::optional<std::string> exportTrajectories(const py::object& solution, const 
     stored = io::readStoredSolution(path);
   }
   std::vector<pipeline::SampledTrajectory> sampled;
+  std::vector<pipeline::SampledLeg> legs;
   try {
     py::gil_scoped_release release;
     sampled = pipeline::sampleStoredTrajectories(stored.partials, dt);
+    legs = pipeline::sampleStoredLegs(stored.legs, dt);  // legs without a path are left out
   } catch (const InvalidArgument& e) {
     throw ParseError(source, e.what());
   }
-  std::string text = io::formatTrajectories(stored.joint_names, sampled, f);
+  std::string text = io::formatMission(stored, sampled, legs, f);
   if (!out) return text;
   writeFileAtomic(*out, text);
   return std::nullopt;

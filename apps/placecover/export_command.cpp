@@ -48,17 +48,24 @@ void addExportCommand(CLI::App& app, int& exit_code) {
     if (!opts->out.empty()) checkReplaceable(opts->out);  // before the work, not after it
     const io::StoredSolution stored = io::readStoredSolution(opts->input);
     std::vector<pipeline::SampledTrajectory> sampled;
+    std::vector<pipeline::SampledLeg> legs;
+    std::vector<std::string> left_out;
     try {
       sampled = pipeline::sampleStoredTrajectories(stored.partials, opts->dt);
+      legs = pipeline::sampleStoredLegs(stored.legs, opts->dt, &left_out);
     } catch (const InvalidArgument& e) {
       throw ParseError(opts->input, e.what());
     }
-    const std::string text = io::formatTrajectories(stored.joint_names, sampled, format);
+    for (const std::string& line : left_out) {
+      std::fprintf(stderr, "placecover: warning: %s: %s\n", opts->input.c_str(), line.c_str());
+    }
+    const std::string text = io::formatMission(stored, sampled, legs, format);
     if (opts->out.empty()) {
       std::fwrite(text.data(), 1, text.size(), stdout);
     } else {
       writeFileAtomic(opts->out, text);
-      std::fprintf(stderr, "wrote %s (%zu partial solutions)\n", opts->out.c_str(), sampled.size());
+      std::fprintf(stderr, "wrote %s (%zu partial solutions, %zu base legs)\n", opts->out.c_str(),
+                   sampled.size(), legs.size());
     }
     exit_code = kExitOk;
   });

@@ -2,6 +2,7 @@
 // (docs/export.md). Parsing and formatting only.
 #include "placecover/io/trajectory_export.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -195,6 +196,232 @@ std::string csv(const std::vector<std::string>& names,
   return out;
 }
 
+Eigen::Vector3d planar(const Eigen::Isometry3d& X);
+
+json transformJson(const Eigen::Isometry3d& X) {
+  const Eigen::Vector3d p = X.translation();
+  const Eigen::Quaterniond r(X.linear());
+  return {{"translation", {{"x", p.x()}, {"y", p.y()}, {"z", p.z()}}},
+          {"rotation", {{"x", r.x()}, {"y", r.y()}, {"z", r.z()}, {"w", r.w()}}}};
+}
+
+std::string transformYaml(const Eigen::Isometry3d& X) {
+  const Eigen::Vector3d p = X.translation();
+  const Eigen::Quaterniond r(X.linear());
+  return "{translation: {x: " + num(p.x()) + ", y: " + num(p.y()) + ", z: " + num(p.z()) +
+         "}, rotation: {x: " + num(r.x()) + ", y: " + num(r.y()) + ", z: " + num(r.z()) +
+         ", w: " + num(r.w()) + "}}";
+}
+
+// A base leg: a MultiDOFJointTrajectory of the joint `base` in frame world.
+json legJson(const pipeline::SampledLeg& l) {
+  json points = json::array();
+  for (std::size_t i = 0; i < l.t.size(); ++i) {
+    const auto [sec, nsec] = duration(l.t[i]);
+    points.push_back({{"transforms", {transformJson(l.X_WB[i])}},
+                      {"velocities", json::array()},
+                      {"accelerations", json::array()},
+                      {"time_from_start", {{"sec", sec}, {"nanosec", nsec}}}});
+  }
+  return {{"format", "placecover-base-leg"},
+          {"version", 1},
+          {"leg_index", l.index},
+          {"from", l.from},
+          {"to", l.to},
+          {"motion", l.motion},
+          {"length_m", l.length_m},
+          {"duration_s", l.duration_s},
+          {"multi_dof_joint_trajectory",
+           {{"header", {{"frame_id", "world"}}}, {"joint_names", {"base"}}, {"points", points}}}};
+}
+
+std::string legYaml(const pipeline::SampledLeg& l) {
+  std::string out = "---\nformat: placecover-base-leg\nversion: 1\n";
+  out += "leg_index: " + std::to_string(l.index) + "\nfrom: " + std::to_string(l.from) +
+         "\nto: " + std::to_string(l.to) + "\nmotion: " + l.motion +
+         "\nlength_m: " + num(l.length_m) + "\nduration_s: " + num(l.duration_s) + "\n";
+  out += "multi_dof_joint_trajectory:\n  header: {frame_id: world}\n  joint_names: [base]\n";
+  out += "  points:\n";
+  for (std::size_t i = 0; i < l.t.size(); ++i) {
+    const auto [sec, nsec] = duration(l.t[i]);
+    out += "    - transforms: [" + transformYaml(l.X_WB[i]) +
+           "]\n      velocities: []\n      accelerations: []\n      time_from_start: {sec: " +
+           std::to_string(sec) + ", nanosec: " + std::to_string(nsec) + "}\n";
+  }
+  return out;
+}
+
+// One step of a mission: a partial solution's trajectory (leg < 0) or a leg (partial < 0).
+struct Step {
+  int partial = -1;
+  int leg = -1;
+};
+
+// The mission in driving order: each leg before the partial solution it drives to, the legs
+// that end elsewhere (the return) last.
+std::vector<Step> missionSteps(const StoredSolution& sol,
+                               const std::vector<pipeline::SampledLeg>& legs) {
+  std::vector<Step> steps;
+  std::size_t li = 0;
+  for (int k : sol.order) {
+    while (li < legs.size() && legs[li].to == k) steps.push_back({-1, static_cast<int>(li++)});
+    steps.push_back({k, -1});
+  }
+  while (li < legs.size()) steps.push_back({-1, static_cast<int>(li++)});
+  return steps;
+}
+
+std::string csvHeader(const std::vector<std::string>& names, bool base) {
+  std::string out = "partial,t";
+  for (const char* kind : {"position", "velocity", "acceleration"}) {
+    for (const auto& n : names) out += "," + csvField(n + "_" + kind);
+  }
+  return out + (base ? ",leg,base_x,base_y,base_yaw\n" : "\n");
+}
+
+std::string csvPose(const Eigen::Isometry3d& X) {
+  const Eigen::Vector3d p = planar(X);
+  return num(p.x()) + "," + num(p.y()) + "," + num(p.z());
+}
+
+std::string missionCsv(const StoredSolution& sol,
+                       const std::vector<pipeline::SampledTrajectory>& trajectories,
+                       const std::vector<pipeline::SampledLeg>& legs) {
+  std::string out = csvHeader(sol.joint_names, true);
+  const std::vector<Step> steps = missionSteps(sol, legs);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (steps[k].partial >= 0) {
+      const auto& s = trajectories[static_cast<std::size_t>(steps[k].partial)];
+      const std::string pose = csvPose(s.X_WB);
+      for (std::size_t i = 0; i < s.t.size(); ++i) {
+        out += std::to_string(s.index) + "," + num(s.t[i]);
+        for (const Eigen::VectorXd* v : {&s.q[i], &s.qd[i], &s.qdd[i]}) {
+          for (Eigen::Index j = 0; j < v->size(); ++j) out += "," + num((*v)[j]);
+        }
+        out += ",," + pose + "\n";
+      }
+      continue;
+    }
+    // The arm holds where the previous partial solution ended, or where the next one starts.
+    const pipeline::SampledTrajectory* held = nullptr;
+    for (std::size_t j = k; j-- > 0 && held == nullptr;) {
+      if (steps[j].partial >= 0) held = &trajectories[static_cast<std::size_t>(steps[j].partial)];
+    }
+    const bool before = held == nullptr;
+    for (std::size_t j = k + 1; j < steps.size() && held == nullptr; ++j) {
+      if (steps[j].partial >= 0) held = &trajectories[static_cast<std::size_t>(steps[j].partial)];
+    }
+    std::string arm;
+    if (held != nullptr) {
+      const Eigen::VectorXd& q = before ? held->q.front() : held->q.back();
+      for (Eigen::Index j = 0; j < q.size(); ++j) arm += "," + num(q[j]);
+      for (int rep = 0; rep < 2; ++rep) {
+        for (Eigen::Index j = 0; j < q.size(); ++j) arm += ",0";
+      }
+    } else {
+      for (std::size_t j = 0; j < 3 * sol.joint_names.size(); ++j) arm += ",";
+    }
+    const auto& l = legs[static_cast<std::size_t>(steps[k].leg)];
+    for (std::size_t i = 0; i < l.t.size(); ++i) {
+      out +=
+          "," + num(l.t[i]) + arm + "," + std::to_string(l.index) + "," + csvPose(l.X_WB[i]) + "\n";
+    }
+  }
+  return out;
+}
+
+// The planar pose [x, y, yaw] of a base pose.
+Eigen::Vector3d planar(const Eigen::Isometry3d& X) {
+  return {X.translation().x(), X.translation().y(), std::atan2(X.linear()(1, 0), X.linear()(0, 0))};
+}
+
+bool samePlanar(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return (a.head<2>() - b.head<2>()).norm() <= 1e-6 &&
+         std::abs(std::remainder(a.z() - b.z(), 2 * M_PI)) <= 1e-6;
+}
+
+pipeline::StoredLeg readLeg(const JsonReader& l, std::size_t index, const StoredSolution& sol,
+                            const Eigen::Vector3d* start) {
+  pipeline::StoredLeg leg;
+  leg.index = static_cast<int>(index);
+  const auto n = static_cast<std::int64_t>(sol.partials.size());
+  const auto end = [&](const char* key) {
+    const std::int64_t k = l[key].integer();
+    if (k < -1 || k >= n || (k == -1 && start == nullptr)) {
+      l[key].fail("expected a partial solution index" + std::string(start ? " or -1" : "") +
+                  ", got " + std::to_string(k));
+    }
+    return static_cast<int>(k);
+  };
+  leg.from = end("from");
+  leg.to = end("to");
+  leg.motion = l["motion"].string();
+  leg.status = l["status"].string();
+  if (!leg.found()) return leg;
+  const JsonReader path = l["path"];
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const std::vector<double> p = path.at(i).numbers();
+    if (p.size() != 3) path.at(i).fail("expected [x, y, yaw]");
+    leg.path.emplace_back(p[0], p[1], p[2]);
+  }
+  if (leg.path.empty()) path.fail("expected at least one pose");
+  if (!l.has("path_time_s")) {
+    l.fail(
+        "has no 'path_time_s' (solution.json of a placecover that did not time the legs: "
+        "plan again)");
+  }
+  leg.path_time_s = l["path_time_s"].numbers();
+  leg.time_s = l["time_s"].number();
+  leg.length_m = l["length_m"].number();
+  const auto& t = leg.path_time_s;
+  if (t.size() != leg.path.size()) {
+    l["path_time_s"].fail("expected " + std::to_string(leg.path.size()) +
+                          " times (one per path pose), got " + std::to_string(t.size()));
+  }
+  if (t.front() != 0.0 || !std::is_sorted(t.begin(), t.end()) ||
+      !(std::abs(t.back() - leg.time_s) <= 1e-6)) {
+    l["path_time_s"].fail("expected times from 0 to time_s that never decrease");
+  }
+  const auto pose = [&](int k) {
+    return k < 0 ? *start : planar(sol.partials[static_cast<std::size_t>(k)].X_WB);
+  };
+  if (!samePlanar(leg.path.front(), pose(leg.from)) || !samePlanar(leg.path.back(), pose(leg.to))) {
+    path.fail("does not run from the base pose of its 'from' to that of its 'to'");
+  }
+  const int placed = leg.to >= 0 ? leg.to : leg.from;
+  leg.z = placed >= 0 ? sol.partials[static_cast<std::size_t>(placed)].X_WB.translation().z() : 0.0;
+  return leg;
+}
+
+// solution.json's `mission` (order and legs), when it has one.
+void readMission(const JsonReader& root, StoredSolution& out) {
+  if (!root.has("mission") || root["mission"].raw().is_null()) return;
+  const JsonReader m = root["mission"];
+  out.has_mission = true;
+  const JsonReader order = m["order"];
+  std::vector<char> seen(out.partials.size(), 0);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::int64_t k = order.at(i).integer();
+    if (k < 0 || k >= static_cast<std::int64_t>(seen.size()) || seen[static_cast<std::size_t>(k)]) {
+      order.at(i).fail("expected each partial solution index once");
+    }
+    seen[static_cast<std::size_t>(k)] = 1;
+    out.order.push_back(static_cast<int>(k));
+  }
+  if (out.order.size() != out.partials.size()) order.fail("expected every partial solution once");
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  const bool has_start = m.has("start") && !m["start"].raw().is_null();
+  if (has_start) {
+    const std::vector<double> s = m["start"].numbers();
+    if (s.size() != 3) m["start"].fail("expected [x, y, yaw] or null");
+    start = Eigen::Vector3d(s[0], s[1], s[2]);
+  }
+  const JsonReader legs = m["legs"];
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    out.legs.push_back(readLeg(legs.at(i), i, out, has_start ? &start : nullptr));
+  }
+}
+
 }  // namespace
 
 StoredSolution readStoredSolution(const std::filesystem::path& file) {
@@ -214,6 +441,7 @@ StoredSolution storedSolutionOf(const json& doc, const std::string& source) {
   for (std::size_t i = 0; i < partials.size(); ++i) {
     out.partials.push_back(readPartial(partials.at(i), out.joint_names.size()));
   }
+  readMission(root, out);
   return out;
 }
 
@@ -239,6 +467,36 @@ ExportFormat exportFormat(const std::string& format, const std::string& encoding
     }
   }
   return enc == "json" ? ExportFormat::kJointTrajectoryJson : ExportFormat::kJointTrajectoryYaml;
+}
+
+std::string formatMission(const StoredSolution& stored,
+                          const std::vector<pipeline::SampledTrajectory>& trajectories,
+                          const std::vector<pipeline::SampledLeg>& legs, ExportFormat format) {
+  if (!stored.has_mission) return formatTrajectories(stored.joint_names, trajectories, format);
+  if (trajectories.size() != stored.partials.size()) {
+    throw InvalidArgument("formatMission: expected one trajectory per partial solution");
+  }
+  if (format == ExportFormat::kCsv) return missionCsv(stored, trajectories, legs);
+  json docs = json::array();
+  std::string yaml;
+  for (const Step& step : missionSteps(stored, legs)) {
+    if (step.partial >= 0) {
+      const auto& s = trajectories[static_cast<std::size_t>(step.partial)];
+      if (format == ExportFormat::kJointTrajectoryJson) {
+        docs.push_back(jointTrajectoryJson(stored.joint_names, s));
+      } else {
+        yaml += jointTrajectoryYaml(stored.joint_names, s);
+      }
+    } else {
+      const auto& l = legs[static_cast<std::size_t>(step.leg)];
+      if (format == ExportFormat::kJointTrajectoryJson) {
+        docs.push_back(legJson(l));
+      } else {
+        yaml += legYaml(l);
+      }
+    }
+  }
+  return format == ExportFormat::kJointTrajectoryJson ? docs.dump(1) + "\n" : yaml;
 }
 
 std::string formatTrajectories(const std::vector<std::string>& joint_names,

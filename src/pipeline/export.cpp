@@ -1,5 +1,6 @@
 #include "placecover/pipeline/export.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "placecover/core/error.hpp"
@@ -79,6 +80,108 @@ std::vector<SampledTrajectory> sampleStoredTrajectories(const std::vector<Stored
     } catch (const InvalidArgument& e) {
       throw InvalidArgument("key 'partial_solutions[" + std::to_string(i) +
                             "].trajectory.timing': " + e.what());
+    }
+  }
+  return out;
+}
+
+namespace {
+std::string endName(int partial) {
+  return partial < 0 ? std::string("start") : "partial " + std::to_string(partial);
+}
+
+// The step's range and the sample count of a leg (the limits of sampleStoredTrajectory).
+void checkLegStep(double duration, double dt) {
+  const bool in_range = dt >= limits::kMinExportStep && dt <= limits::kMaxExportStep;
+  if (!in_range || duration / dt + 2.0 > limits::kMaxExportSamples) {
+    throw InvalidArgument(
+        "a leg of " + formatNumber(duration, 10) + " s cannot be sampled every " +
+        formatNumber(dt, 10) + " s (step in [" + formatNumber(limits::kMinExportStep, 10) + ", " +
+        formatNumber(limits::kMaxExportStep, 10) + "] s, at most " +
+        formatNumber(limits::kMaxExportSamples, 10) + " samples; docs/limits.md)");
+  }
+}
+}  // namespace
+
+SampledLeg sampleStoredLeg(const StoredLeg& leg, double dt) {
+  checkLegStep(leg.time_s, dt);
+  SampledLeg out;
+  out.index = leg.index;
+  out.from = leg.from;
+  out.to = leg.to;
+  out.motion = leg.motion;
+  out.length_m = leg.length_m;
+  out.duration_s = leg.time_s;
+  const auto& times = leg.path_time_s;
+  if (leg.path.empty() || times.size() != leg.path.size()) {
+    throw InvalidArgument("a leg needs one path time per path pose");
+  }
+  const auto stored = [&](std::size_t i) {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Eigen::AngleAxisd(leg.path[i].z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    X.translation() = Eigen::Vector3d(leg.path[i].x(), leg.path[i].y(), leg.z);
+    return X;
+  };
+  const auto poseAt = [&](double t) {
+    if (leg.path.size() == 1) return stored(0);
+    // The last stored pose at or before t, and the next.
+    const auto it = std::upper_bound(times.begin(), times.end(), t);
+    const std::size_t j = std::min<std::size_t>(
+        leg.path.size() - 1,
+        static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - times.begin())));
+    const std::size_t i = j - 1;
+    const double span = times[j] - times[i];
+    const double f = span > 0.0 ? std::clamp((t - times[i]) / span, 0.0, 1.0) : 1.0;
+    const Eigen::Vector3d& a = leg.path[i];
+    const Eigen::Vector3d& b = leg.path[j];
+    const double yaw = a.z() + f * std::remainder(b.z() - a.z(), 2.0 * M_PI);
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    X.translation() =
+        Eigen::Vector3d(a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y()), leg.z);
+    return X;
+  };
+  const auto ns = [](double t) { return std::llround(t * 1e9); };
+  const double end = leg.time_s;
+  for (std::uint64_t k = 0;; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    if (t >= end || ns(t) >= ns(end)) break;
+    out.t.push_back(t);
+    out.X_WB.push_back(poseAt(t));
+  }
+  if (!out.t.empty() && ns(out.t.back()) >= ns(end)) {
+    out.t.pop_back();
+    out.X_WB.pop_back();
+  }
+  // The exact ends: the first and the last stored pose.
+  if (out.t.empty()) {
+    out.t.push_back(0.0);
+    out.X_WB.push_back(stored(0));
+  } else {
+    out.X_WB.front() = stored(0);
+  }
+  if (ns(end) > ns(out.t.back())) {
+    out.t.push_back(end);
+    out.X_WB.push_back(stored(leg.path.size() - 1));
+  }
+  return out;
+}
+
+std::vector<SampledLeg> sampleStoredLegs(const std::vector<StoredLeg>& legs, double dt,
+                                         std::vector<std::string>* left_out) {
+  std::vector<SampledLeg> out;
+  for (const StoredLeg& leg : legs) {
+    if (!leg.found()) {
+      if (left_out != nullptr) {
+        left_out->push_back("leg " + std::to_string(leg.index) + " (" + endName(leg.from) + " -> " +
+                            endName(leg.to) + "): status " + leg.status + ", no path: left out");
+      }
+      continue;
+    }
+    try {
+      out.push_back(sampleStoredLeg(leg, dt));
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument("key 'mission.legs[" + std::to_string(leg.index) + "]': " + e.what());
     }
   }
   return out;

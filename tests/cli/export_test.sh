@@ -5,10 +5,13 @@
 # and bad input is a one-line error with exit 2 that writes nothing.
 # Scenarios whose robot lives in the shared models folder are left out without it.
 # Also: `plan` with a robot without acceleration limits stops at once (exit 2) naming the joint.
-# Usage: export_test.sh PLACECOVER_BINARY SOURCE_DIR
+# Each plan's mission: its base legs are in the export (placecover-base-leg documents, checked
+# by jtc_check.py) and pass the independent leg check (leg_check.cpp).
+# Usage: export_test.sh PLACECOVER_BINARY SOURCE_DIR [LEG_CHECK_BINARY]
 # shellcheck source-path=SCRIPTDIR source=common.sh
 . "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 here=$(dirname "${BASH_SOURCE[0]}")
+leg_check=${3:-}  # the leg_check binary (optional third argument)
 models=${PLACECOVER_MODELS_DIR:-$src/../shared/models}
 
 # expect CODE TEXT -- CMD...: CMD exits CODE and its stderr (one line) contains TEXT.
@@ -104,6 +107,27 @@ for scenario in small_humanoid humanoid_conveyor manlift_facade fetch_table tiag
       fail "export $scenario ($enc): $(cat "$tmp/err" "$tmp/check")"
     fi
   done
+  # The independent check of the mission's legs (leg_check.cpp): the real robot at transport
+  # along every stored path against the environment, the motion model's limits.
+  if [ -n "$leg_check" ]; then
+    if "$leg_check" "$tmp/$scenario.yaml" "$out/solution.json" >"$tmp/legs" 2>&1; then
+      pass
+      echo "$scenario: $(tail -1 "$tmp/legs")"
+    else
+      fail "leg check $scenario: $(head -5 "$tmp/legs")"
+    fi
+  fi
+  # A mode best plan of a robot with a base model has a mission: its legs are exported too.
+  if python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); m = d.get("mission")
+n = len(d["partial_solutions"]); legs = [l for l in m["legs"] if l["time_s"] is not None] if m else []
+docs = json.load(open(sys.argv[2]))
+assert m and (n < 2 or legs), "no mission legs"
+assert sum(x["format"] == "placecover-base-leg" for x in docs) == len(legs)' \
+    "$out/solution.json" "$out/jt.json"; then
+    pass
+  else
+    fail "export $scenario: the mission's legs are not all in the export"
+  fi
   # stdout is YAML, the same as --out x.yaml
   "$bin" export "$out/solution.json" --format joint_trajectory >"$out/stdout.yaml" 2>/dev/null
   check "export $scenario to stdout = the .yaml file" -- cmp -s "$out/stdout.yaml" "$out/jt.yaml"
@@ -115,17 +139,27 @@ for scenario in small_humanoid humanoid_conveyor manlift_facade fetch_table tiag
 import csv, json, sys
 rows = list(csv.reader(open(sys.argv[1])))
 docs = json.load(open(sys.argv[2]))
-n = len(docs[0]["joint_trajectory"]["joint_names"]) if docs else 0
-assert rows[0][:2] == ["partial", "t"] and len(rows[0]) == 2 + 3 * n, rows[0]
-assert len(rows) - 1 == sum(len(d["joint_trajectory"]["points"]) for d in docs)
+arm = [d for d in docs if d["format"] == "placecover-trajectory"]
+n = len(arm[0]["joint_trajectory"]["joint_names"]) if arm else 0
+base = rows[0][-4:] == ["leg", "base_x", "base_y", "base_yaw"]  # a mission: its legs too
+
+assert rows[0][:2] == ["partial", "t"] and len(rows[0]) == 2 + 3 * n + 4 * base, rows[0]
+def points(d):
+    key = "joint_trajectory" if d["format"] == "placecover-trajectory" else "multi_dof_joint_trajectory"
+    return d[key]["points"]
+assert len(rows) - 1 == sum(len(points(d)) for d in docs)
 i = 1
 for d in docs:
-    for p in d["joint_trajectory"]["points"]:
+    for p in points(d):
         r = rows[i]; i += 1
-        assert int(r[0]) == d["partial_index"]
         t = p["time_from_start"]["sec"] + p["time_from_start"]["nanosec"] * 1e-9
         assert abs(float(r[1]) - t) < 1e-9
-        assert [float(x) for x in r[2:2 + n]] == p["positions"]
+        if d["format"] == "placecover-trajectory":
+            assert int(r[0]) == d["partial_index"]
+            assert [float(x) for x in r[2:2 + n]] == p["positions"]
+        else:
+            assert r[0] == "" and int(r[2 + 3 * n]) == d["leg_index"], r
+            assert float(r[3 + 3 * n]) == p["transforms"][0]["translation"]["x"], r
 PY
     pass
   else

@@ -75,10 +75,21 @@ def test_export_a_planned_solution(small_solution):
     if "timing" not in small_solution.to_dict()["partial_solutions"][0]["trajectory"]:
         pytest.skip("plan writes no trajectory.timing yet")
     docs = json.loads(pc.export(small_solution, encoding="json"))
-    assert len(docs) == len(small_solution.partial_solutions)
-    for d in docs:
+    arm = [d for d in docs if d["format"] == "placecover-trajectory"]
+    assert len(arm) == len(small_solution.partial_solutions)
+    for d in arm:
         last = d["joint_trajectory"]["points"][-1]
         assert not any(last["velocities"]) and not any(last["accelerations"])
+    # The humanoid has a base model: the mission's legs come between the trajectories, in order.
+    mission = small_solution.mission
+    legs = [d for d in docs if d["format"] == "placecover-base-leg"]
+    assert len(legs) == sum(leg["time_s"] is not None for leg in mission["legs"])
+    assert [d["partial_index"] for d in arm] == list(mission["order"])
+    for d in legs:
+        times = [p["time_from_start"]["sec"] + 1e-9 * p["time_from_start"]["nanosec"]
+                 for p in d["multi_dof_joint_trajectory"]["points"]]
+        assert times[0] == 0 and all(b > a for a, b in zip(times, times[1:]))
+        assert times[-1] == pytest.approx(mission["legs"][d["leg_index"]]["time_s"], abs=1e-9)
 
 
 def test_plan_without_acceleration_limits_fails_naming_the_robot_and_joint(tmp_path):

@@ -18,6 +18,9 @@ namespace placecover::io {
 struct StoredSolution {
   std::vector<std::string> joint_names;
   std::vector<pipeline::StoredTrajectory> partials;
+  bool has_mission = false;  ///< the solution has a `mission` (docs/solution-format.md)
+  std::vector<int> order;    ///< mission.order: partial solution indices in visiting order
+  std::vector<pipeline::StoredLeg> legs;  ///< mission.legs, in driving order
 };
 
 /// Reads @p file (solution.json of `plan`).
@@ -42,5 +45,17 @@ ExportFormat exportFormat(const std::string& format, const std::string& encoding
 std::string formatTrajectories(const std::vector<std::string>& joint_names,
                                const std::vector<pipeline::SampledTrajectory>& trajectories,
                                ExportFormat format);
+
+/// The text of a mission in @p format: the partial solutions' trajectories (in mission order)
+/// with the base legs between them, in driving order (docs/export.md); formatTrajectories when
+/// @p stored has no mission. joint_trajectory: a `placecover-base-leg` document per leg (a
+/// MultiDOFJointTrajectory of the base) before the partial solution it drives to; CSV: the
+/// columns leg, base_x, base_y, base_yaw added, one row per leg sample (the arm holding the
+/// positions it ended the previous partial solution with, or starts the next with).
+/// @param trajectories one per partial solution of @p stored, in its order
+/// @param legs the sampled legs (a leg without a path is not there)
+std::string formatMission(const StoredSolution& stored,
+                          const std::vector<pipeline::SampledTrajectory>& trajectories,
+                          const std::vector<pipeline::SampledLeg>& legs, ExportFormat format);
 
 }  // namespace placecover::io
