@@ -298,6 +298,71 @@ json placementJson(const JsonReader& part, std::size_t k, const robot::RobotMode
   return out;
 }
 
+// The mission block (docs/report.md): order, legs with their timed paths, the times; null
+// without a mission.
+json missionJson(const JsonReader& doc, const json& placements, const robot::RobotModel& model) {
+  if (!doc.has("mission") || doc["mission"].raw().is_null()) return nullptr;
+  const JsonReader m = doc["mission"];
+  const auto n = static_cast<std::int64_t>(placements.size());
+  json order = json::array();
+  const JsonReader o = m["order"];
+  for (std::size_t i = 0; i < o.size(); ++i) {
+    const std::int64_t k = o.at(i).integer();
+    if (k < 0 || k >= n) o.at(i).fail("no such partial solution");
+    order.push_back(k);
+  }
+  json legs = json::array();
+  const JsonReader ls = m["legs"];
+  for (std::size_t i = 0; i < ls.size(); ++i) {
+    const JsonReader l = ls.at(i);
+    const std::int64_t from = l["from"].integer(), to = l["to"].integer();
+    for (const auto& [key, k] : {std::pair{"from", from}, std::pair{"to", to}}) {
+      if (k < -1 || k >= n) l[key].fail("no such partial solution");
+    }
+    const std::int64_t placed = to >= 0 ? to : from;
+    json leg = {
+        {"from", from},
+        {"to", to},
+        {"status", l["status"].string()},
+        {"length_m", l["length_m"].number()},
+        {"time_s", l["time_s"].raw().is_null() ? json(nullptr) : json(l["time_s"].number())},
+        {"z", placed >= 0 ? placements[static_cast<std::size_t>(placed)]["pose"]["z"] : json(0.0)}};
+    json path = json::array(), times = json::array();
+    const JsonReader ps = l["path"];
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+      const auto p = ps.at(j).numbers();
+      if (p.size() != 3) ps.at(j).fail("expected [x, y, yaw]");
+      path.push_back(rounded(p[0]));
+      path.push_back(rounded(p[1]));
+      path.push_back(rounded(p[2], 1e-6));
+    }
+    if (l.has("path_time_s")) {
+      const auto t = l["path_time_s"].numbers();
+      if (t.size() != ps.size()) l["path_time_s"].fail("expected one time per path pose");
+      for (double v : t) times.push_back(rounded(v, 1e-4));
+    }
+    leg["path"] = std::move(path);
+    leg["times"] = std::move(times);
+    legs.push_back(std::move(leg));
+  }
+  const auto opt = [&](const char* key) {
+    return m.has(key) && !m[key].raw().is_null() ? json(m[key].number()) : json(nullptr);
+  };
+  return {{"objective", m["objective"].string()},
+          {"motion", m["motion"].string()},
+          {"order", order},
+          {"legs", legs},
+          {"complete", m.has("complete") ? m["complete"].raw() : json(true)},
+          {"setup_time_s", m["setup_time_s"].number()},
+          {"setup_per_placement_s",
+           n > 0 ? json(m["setup_time_s"].number() / static_cast<double>(n)) : json(0.0)},
+          {"base_travel_time_s", m["base_travel_time_s"].number()},
+          {"arm_time_s", m["arm_time_s"].number()},
+          {"total_time_s", m["total_time_s"].number()},
+          {"travel_lower_bound_s", opt("travel_lower_bound_s")},
+          {"base_to_root", poseJson(model.X_BR())}};
+}
+
 json seriesFromSolution(const json& placements) {
   json k = json::array(), mean = json::array(), points = json::array();
   for (const auto& p : placements) {
@@ -401,6 +466,7 @@ json solutionReportData(const json& solution, const fs::path& file, const Report
   }
   data["targets"]["cover"] = cover;
   data["placements"] = placements;
+  data["mission"] = missionJson(doc, placements, *sc.robot);
   data["charts"] = seriesFromSolution(placements);
   data["evaluation"] = nullptr;
   for (const auto& line : inputWarnings(doc, rs)) {

@@ -63,7 +63,7 @@ TEST_F(ReportData, TopLevelKeysFormatAndVersion) {
   EXPECT_EQ(keys, (std::set<std::string>{"format", "version", "kind", "source", "scenario", "task",
                                          "metrics", "joint_names", "robot", "environment",
                                          "target_surfaces", "targets", "candidates", "placements",
-                                         "charts", "evaluation"}));
+                                         "charts", "evaluation", "mission"}));
   EXPECT_EQ(data()["format"], "placecover-report");
   EXPECT_EQ(data()["version"], 1);
   EXPECT_EQ(data()["kind"], "solution");
@@ -229,6 +229,31 @@ TEST_F(ReportData, AFarOffWaypointIsDrawnWithTheCappedNumberOfSamples) {
   EXPECT_EQ(p["waypoints"].size(), 2U);
   EXPECT_EQ(p["focus_times"].size(), 1U + 64U);
   EXPECT_GT(p["duration_s"].get<double>(), 1e299);
+}
+
+// The mission (the humanoid has a base model, mode best plans one): its order, every leg with
+// its path and path times, and the times of solution.json.
+TEST_F(ReportData, MissionCarriesTheLegsAndTheTimes) {
+  const json& m = data()["mission"];
+  const json& sm = solution()["mission"];
+  ASSERT_TRUE(m.is_object());
+  EXPECT_EQ(m["order"], sm["order"]);
+  ASSERT_EQ(m["legs"].size(), sm["legs"].size());
+  ASSERT_GE(m["legs"].size(), data()["placements"].size() - 1);
+  for (std::size_t i = 0; i < m["legs"].size(); ++i) {
+    const json& l = m["legs"][i];
+    const json& sl = sm["legs"][i];
+    EXPECT_EQ(l["from"], sl["from"]);
+    EXPECT_EQ(l["to"], sl["to"]);
+    ASSERT_EQ(l["path"].size(), 3 * sl["path"].size());
+    ASSERT_EQ(l["times"].size(), sl["path"].size());
+    EXPECT_NEAR(l["path"][0].get<double>(), sl["path"][0][0].get<double>(), 1e-5);
+    EXPECT_NEAR(l["times"].back().get<double>(), sl["time_s"].get<double>(), 1e-4);
+  }
+  for (const char* key : {"setup_time_s", "base_travel_time_s", "arm_time_s", "total_time_s"}) {
+    EXPECT_EQ(m[key], sm[key]) << key;
+  }
+  EXPECT_EQ(m["base_to_root"]["position"].size(), 3U);
 }
 
 TEST_F(ReportData, ChartSeriesOfASingleRun) {

@@ -151,6 +151,48 @@ function parseCharts(c) {
   };
 }
 
+function parseMission(m, placementCount) {
+  if (m === undefined || m === null) return null;
+  const order = numberArray(need(m, 'order', 'mission'), 'mission.order');
+  order.forEach((k, i) => {
+    if (!Number.isInteger(k) || k < 0 || k >= placementCount) fail(`mission.order[${i}]`, `no partial solution ${k}`);
+  });
+  const legs = need(m, 'legs', 'mission');
+  if (!Array.isArray(legs)) fail('mission.legs', 'expected an array');
+  const end = (v, path) => {
+    if (!Number.isInteger(v) || v < -1 || v >= placementCount) fail(path, `no partial solution ${v}`);
+    return v;
+  };
+  const parsedLegs = legs.map((l, i) => {
+    const path = `mission.legs[${i}]`;
+    const poses = numberArray(need(l, 'path', path), `${path}.path`, 3);
+    const times = numberArray(need(l, 'times', path), `${path}.times`);
+    if (times.length !== 0 && times.length * 3 !== poses.length) fail(`${path}.times`, 'expected one time per path pose');
+    for (let k = 1; k < times.length; ++k) {
+      if (times[k] < times[k - 1]) fail(`${path}.times[${k}]`, 'times must not decrease');
+    }
+    const time = l.time_s === null ? null : need(l, 'time_s', path);
+    return {
+      index: i, from: end(need(l, 'from', path), `${path}.from`), to: end(need(l, 'to', path), `${path}.to`),
+      status: String(need(l, 'status', path)), length: need(l, 'length_m', path), time,
+      z: typeof l.z === 'number' ? l.z : 0, path: poses,
+      // A leg without path times (older solutions) runs at constant speed over its time_s.
+      times: times.length || poses.length === 0 ? times
+        : poses.filter((_, k) => k % 3 === 0).map((_, k, all) => (all.length > 1 ? ((time ?? 0) * k) / (all.length - 1) : 0)),
+    };
+  });
+  const root = need(m, 'base_to_root', 'mission');
+  return {
+    objective: need(m, 'objective', 'mission'), motion: need(m, 'motion', 'mission'), order, legs: parsedLegs,
+    complete: m.complete !== false, setup: need(m, 'setup_time_s', 'mission'),
+    setupPerPlacement: typeof m.setup_per_placement_s === 'number' ? m.setup_per_placement_s : 0,
+    travel: need(m, 'base_travel_time_s', 'mission'), arm: need(m, 'arm_time_s', 'mission'),
+    total: need(m, 'total_time_s', 'mission'), travelLowerBound: m.travel_lower_bound_s ?? null,
+    baseToRoot: { position: numberArray(need(root, 'position', 'mission.base_to_root'), 'mission.base_to_root.position'),
+      quaternion: numberArray(need(root, 'quaternion_xyzw', 'mission.base_to_root'), 'mission.base_to_root.quaternion_xyzw') },
+  };
+}
+
 /**
  * Validates the embedded document and returns the viewer's model: typed arrays decoded, every
  * array length checked against its count. Throws ReportDataError naming the bad key.
@@ -184,6 +226,7 @@ export function parseReportData(doc) {
     candidates: parseCandidates(need(doc, 'candidates')),
     placements: placements.map((p, i) => parsePlacement(p, i, dofs)),
     charts: parseCharts(need(doc, 'charts')),
+    mission: parseMission(doc.mission, placements.length),
     evaluation: doc.evaluation ?? null,
   };
 }

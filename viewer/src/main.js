@@ -2,7 +2,7 @@
 // and exposes window.placecoverReport for scripting and the browser tests.
 import { parseReportText } from './data.js';
 import { buildPanel } from './panel.js';
-import { Viewer } from './viewer.js';
+import { MISSION, Viewer } from './viewer.js';
 import css from './style.css';
 
 function showError(root, message) {
@@ -43,6 +43,10 @@ function start() {
     /** Puts the selected robot at trajectory time t (s); returns the clamped time. */
     setTime: (t) => { const time = viewer.setTime(t); viewer.renderNow(); return time; },
     getDuration: () => viewer.playback.duration,
+    /** Selects the whole-mission playback (legs, setup, arm); false without a mission. */
+    selectMission: () => { viewer.select(MISSION); viewer.renderNow(); return viewer.missionMode; },
+    /** The mission timeline {segments, duration}, or null. */
+    missionTimeline: () => viewer.timeline,
     play: () => { viewer.playback.playing = true; viewer.emit(); },
     pause: () => { viewer.playback.playing = false; viewer.emit(); },
     setLayer: (name, visible) => { const ok = viewer.setLayer(name, visible); viewer.renderNow(); return ok; },

@@ -1,7 +1,7 @@
 // The side panel: summary, layer toggles, playback controls, Tables I/II and the charts.
 import { fig7Svg, fig8Svg, speedSvg } from './charts.js';
 import { placementColor, toHex } from './colors.js';
-import { LAYERS } from './viewer.js';
+import { LAYERS, MISSION } from './viewer.js';
 
 function el(tag, attrs = {}, ...children) {
   const e = document.createElement(tag);
@@ -58,6 +58,24 @@ function runtimeTable(rt, execution) {
   return table(['phase', 'time [s]', 'share [%]', 'execution [s]'], rows, 'runtime');
 }
 
+/** The mission: order, and setup, base travel, arm and total time. */
+function missionSection(m, viewer) {
+  const ok = m.legs.filter((l) => l.time !== null).length;
+  const rows = [['setup', m.setup, `${f(m.setupPerPlacement, 1)} s × ${m.order.length} placements`],
+    ['base travel', m.travel, `${ok} of ${m.legs.length} legs${m.complete ? '' : ' (some not found)'}` +
+      (m.travelLowerBound !== null ? `, bound ≥ ${f(m.travelLowerBound, 1)} s` : '')],
+    ['arm', m.arm, 'timed trajectories'], ['total', m.total, '']].map(([k, v, note], i) =>
+    el('tr', i === 3 ? { class: 'total' } : {}, el('td', {}, k), el('td', {}, f(v, 1)), el('td', {}, note)));
+  const play = el('button', { id: 'play-mission', onclick: () => {
+    viewer.select(MISSION);
+    viewer.playback.playing = true;
+    viewer.lastFrame = performance.now();
+    viewer.emit();
+  } }, 'play the mission');
+  return [el('p', { class: 'meta' }, `objective ${m.objective} · base ${m.motion} · order ${m.order.map((k) => `#${k + 1}`).join(' → ')}`),
+    table(['time', '[s]', ''], rows, 'mission'), el('div', { class: 'playback' }, el('div', { class: 'row' }, play))];
+}
+
 function evaluationTable(ev) {
   const rows = Object.entries(ev.metrics).map(([k, v]) => el('tr', {}, el('td', {}, k.replace(/_/g, ' ')),
     el('td', {}, f(v.mean, 3)), el('td', {}, f(v.std, 3))));
@@ -73,8 +91,9 @@ function layerToggles(viewer) {
 }
 
 function playbackControls(viewer, data) {
-  const select = el('select', { id: 'placement-select', onchange: (e) => viewer.select(Number(e.target.value)) },
-    ...data.placements.map((p) => el('option', { value: p.index }, `#${p.index + 1}: ${p.guardCount} guards, ${p.coveredNew} points`)));
+  const options = data.placements.map((p) => el('option', { value: p.index }, `#${p.index + 1}: ${p.guardCount} guards, ${p.coveredNew} points`));
+  if (viewer.timeline) options.push(el('option', { value: MISSION }, `whole mission: legs, setup, arm (${f(viewer.timeline.duration, 0)} s)`));
+  const select = el('select', { id: 'placement-select', onchange: (e) => viewer.select(Number(e.target.value)) }, ...options);
   const play = el('button', { id: 'play', onclick: () => {
     viewer.playback.playing = !viewer.playback.playing;
     viewer.lastFrame = performance.now();
@@ -91,8 +110,12 @@ function playbackControls(viewer, data) {
     const pb = v.playback;
     play.textContent = pb.playing ? 'pause' : 'play';
     if (document.activeElement !== scrub) scrub.value = pb.duration > 0 ? Math.round((1000 * pb.time) / pb.duration) : 0;
-    time.textContent = `${f(pb.time, 1)} / ${f(pb.duration, 1)} s`;
-    if (Number(select.value) !== v.selected && v.selected >= 0) select.value = v.selected;
+    const seg = v.missionMode ? v.segment : null;
+    const what = !seg ? '' : seg.kind === 'leg' ? ` · base leg to ${seg.placement >= 0 ? `#${seg.placement + 1}` : 'the start'}`
+      : ` · ${seg.kind === 'setup' ? 'setup' : 'arm'} at #${seg.placement + 1}`;
+    time.textContent = `${f(pb.time, 1)} / ${f(pb.duration, 1)} s${what}`;
+    if (v.missionMode) select.value = MISSION;
+    else if (Number(select.value) !== v.selected && v.selected >= 0) select.value = v.selected;
     document.querySelectorAll('table.placements tr[data-index]').forEach((tr) =>
       tr.classList.toggle('selected', Number(tr.dataset.index) === v.selected));
   });
@@ -127,12 +150,13 @@ export function buildPanel(panel, data, viewer) {
     section('Layers', layerToggles(viewer)),
     section('Playback', playbackControls(viewer, data)),
     section('Partial solutions (Table I)', placementTable(data, viewer)),
+    ...(data.mission ? [section('Mission (base legs between the placements)', ...missionSection(data.mission, viewer))] : []),
     section('Runtime per phase (Table II)', runtimeTable(m.runtime_s, m.execution_time_s)),
     ...(ev ? [section(`Mean ± std over ${ev.runs} runs`, evaluationTable(ev))] : []),
     section('Charts (Figs. 7 and 8)', charts),
     section('Joint speed of the selected partial solution', speed),
     el('p', { class: 'legend' }, 'Target points: colour of the partial solution that covers them, grey uncovered. ' +
       'Candidate poses: arrows, blue (few) to red (many initially reachable points). Guards: yellow boxes. ' +
-      'Tool-focus trajectories: magenta.'));
+      'Tool-focus trajectories: magenta.' + (data.mission ? ' Base legs: teal lines on the floor, teal numbers the visiting order.' : '')));
   viewer.emit();
 }

@@ -93,3 +93,55 @@ export function autoSpeed(duration, targetSeconds = 12) {
   if (!(duration > 0)) return 1;
   return Math.max(1, duration / targetSeconds);
 }
+
+/**
+ * The whole mission as one timeline (docs/report.md): in driving order, each base leg before the
+ * partial solution it drives to, then that placement's setup time, then its arm trajectory; the
+ * legs that end elsewhere (the return to the start) last. A leg without a path takes no time.
+ * Returns {segments: [{kind: 'leg' | 'setup' | 'arm', t0, duration, leg, placement}], duration}.
+ */
+export function missionTimeline(mission, placements) {
+  const segments = [];
+  let t = 0;
+  const push = (kind, duration, leg, placement) => {
+    segments.push({ kind, t0: t, duration, leg, placement });
+    t += duration;
+  };
+  const legs = mission.legs;
+  let li = 0;
+  const pushLeg = (l) => {
+    const last = l.times.length ? l.times[l.times.length - 1] : 0;
+    if (l.path.length >= 3) push('leg', last, l.index, l.to);
+  };
+  for (const k of mission.order) {
+    while (li < legs.length && legs[li].to === k) pushLeg(legs[li++]);
+    if (mission.setupPerPlacement > 0) push('setup', mission.setupPerPlacement, -1, k);
+    push('arm', placements[k].duration, -1, k);
+  }
+  while (li < legs.length) pushLeg(legs[li++]);
+  return { segments, duration: t };
+}
+
+/** The segment of a mission timeline at time t (clamped), and the time into it. */
+export function missionSegmentAt(timeline, t) {
+  const segs = timeline.segments;
+  if (!segs.length) return { segment: null, local: 0 };
+  let lo = 0, hi = segs.length - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (segs[mid].t0 <= t) lo = mid;
+    else hi = mid - 1;
+  }
+  const s = segs[lo];
+  return { segment: s, local: Math.min(Math.max(0, t - s.t0), s.duration) };
+}
+
+/** Base pose [x, y, yaw] of a leg at time t into it (linear, yaw the short way). */
+export function legPoseAt(leg, t) {
+  const { i, f } = segmentAt(leg.times, t);
+  const n = leg.path.length / 3;
+  const j = Math.min(i + 1, n - 1);
+  const p = leg.path;
+  const dyaw = Math.atan2(Math.sin(p[3 * j + 2] - p[3 * i + 2]), Math.cos(p[3 * j + 2] - p[3 * i + 2]));
+  return [p[3 * i] + f * (p[3 * j] - p[3 * i]), p[3 * i + 1] + f * (p[3 * j + 1] - p[3 * i + 1]), p[3 * i + 2] + f * dyaw];
+}

@@ -3,7 +3,7 @@ import * as THREE from 'three';
 import { Line2 } from 'three/examples/jsm/lines/Line2.js';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineGeometry } from 'three/examples/jsm/lines/LineGeometry.js';
-import { GUARD, TRAJECTORY, reachColor, targetColors } from './colors.js';
+import { BASE_PATH, GUARD, TRAJECTORY, reachColor, targetColors } from './colors.js';
 
 /** THREE.Color (linear) of an sRGB triple, so that unlit colours appear as given. */
 export function srgb(rgb) {
@@ -166,11 +166,39 @@ function trajectoryLayer(placements) {
   return { group, lines };
 }
 
-function labelSprite(text, scale) {
+/** The mission's base legs as lines just above the floor, and the visiting order at each placement. */
+function legLayer(data, labelScale) {
+  const group = new THREE.Group();
+  const lines = [];
+  const m = data.mission;
+  if (!m) return { group, lines };
+  const lift = 0.05 * labelScale;
+  for (const l of m.legs) {
+    if (l.path.length < 3) continue;
+    const pts = [];
+    for (let i = 0; i < l.path.length; i += 3) pts.push(l.path[i], l.path[i + 1], l.z + lift);
+    if (pts.length === 3) pts.push(...pts);
+    const g = new LineGeometry();
+    g.setPositions(pts);
+    const line = new Line2(g, new LineMaterial({ color: srgb(BASE_PATH), linewidth: 3 }));
+    line.computeLineDistances();
+    group.add(line);
+    lines.push(line);
+  }
+  m.order.forEach((k, visit) => {
+    const p = data.placements[k];
+    const s = labelSprite(String(visit + 1), 0.8 * labelScale, '#007a7a');
+    s.position.set(p.pose.x, p.pose.y, p.pose.z + 0.5 * labelScale);
+    group.add(s);
+  });
+  return { group, lines };
+}
+
+function labelSprite(text, scale, background = '#1d2733') {
   const canvas = document.createElement('canvas');
   canvas.width = canvas.height = 64;
   const ctx = canvas.getContext('2d');
-  ctx.fillStyle = '#1d2733';
+  ctx.fillStyle = background;
   ctx.beginPath();
   ctx.arc(32, 32, 30, 0, 2 * Math.PI);
   ctx.fill();
@@ -198,6 +226,9 @@ export function sceneBounds(data) {
   const c = data.candidates;
   for (let i = 0; i < c.count; ++i) box.expandByPoint(v.set(c.x[i], c.y[i], 0));
   for (const p of data.placements) box.expandByPoint(v.fromArray(p.rootPosition));
+  for (const l of data.mission?.legs ?? []) {
+    for (let i = 0; i < l.path.length; i += 3) box.expandByPoint(v.set(l.path[i], l.path[i + 1], l.z));
+  }
   if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, 0), new THREE.Vector3(1, 1, 1));
   return box;
 }
@@ -215,7 +246,10 @@ export function buildLayers(data, bounds) {
     labels.add(s);
   }
   const guardSize = Math.max(0.25 * (data.task.coverage_radius || 0.1), 0.6 * targets.spacing);
+  const legs = legLayer(data, labelScale);
   return {
+    legs: data.mission ? legs.group : null,
+    legLines: legs.lines,
     environment: environmentLayer(data.environment),
     surfaces: surfaceLayer(data.targetSurfaces),
     targets: targets.object,

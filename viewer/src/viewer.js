@@ -2,7 +2,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { BACKGROUND, TRAJECTORY } from './colors.js';
-import { interpolatePath, interpolateRow, Playback } from './playback.js';
+import { interpolatePath, interpolateRow, legPoseAt, missionSegmentAt, missionTimeline, Playback } from './playback.js';
 import { applyJoints, placeRobot, RobotFactory, setRobotOpacity } from './robot.js';
 import { buildLayers, sceneBounds, srgb } from './scene.js';
 
@@ -15,12 +15,16 @@ export const LAYERS = [
   ['labels', 'placement numbers'],
   ['guards', 'guards'],
   ['trajectories', 'trajectories'],
+  ['legs', 'base legs (mission)'],
   ['robot', 'robot (selected)'],
   ['robots', 'robots (all placements)'],
 ];
 
 /** Above this many placements the translucent robots at all placements start hidden. */
 const GHOSTS_BY_DEFAULT = 12;
+
+/** select() value of the whole-mission playback (legs, setup, arm in driving order). */
+export const MISSION = -2;
 
 export class Viewer {
   constructor(container, data) {
@@ -47,6 +51,9 @@ export class Viewer {
       new THREE.MeshBasicMaterial({ color: srgb(TRAJECTORY) }));
     this.scene.add(this.marker);
     this.playback = new Playback();
+    this.timeline = data.mission ? missionTimeline(data.mission, data.placements) : null;
+    this.missionMode = false;
+    this.segment = null;
     this.selected = -1;
     this.listeners = [];
     this.resize();
@@ -139,13 +146,26 @@ export class Viewer {
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
     const res = new THREE.Vector2(w, h);
-    for (const l of this.layers.trajectoryLines) l.material.resolution.copy(res);
+    for (const l of [...this.layers.trajectoryLines, ...this.layers.legLines]) l.material.resolution.copy(res);
     this.requestRender();
   }
 
-  /** Selects placement i (-1: none): its robot becomes the animated one, time goes to 0. */
+  /**
+   * Selects placement i (-1: none): its robot becomes the animated one, time goes to 0. MISSION
+   * (when the solution has a mission): the whole mission, the base driving along each leg.
+   */
   select(i) {
     const n = this.data.placements.length;
+    this.missionMode = i === MISSION && !!this.timeline;
+    if (this.missionMode) {
+      this.selected = -1;
+      this.robotsList.forEach((r) => { r.visible = true; });
+      this.active.visible = this.layers.robot.visible !== false;
+      this.playback.reset(this.timeline.duration);
+      this.setTime(0);
+      return;
+    }
+    this.segment = null;
     this.selected = n ? Math.min(Math.max(-1, i), n - 1) : -1;
     this.robotsList.forEach((r, k) => { r.visible = k !== this.selected; });
     this.layers.trajectoryLines.forEach((l, k) => { l.material.linewidth = k === this.selected ? 4 : 2; });
@@ -161,11 +181,48 @@ export class Viewer {
     this.setTime(0);
   }
 
+  /** The robot at base pose [x, y, yaw] (height z) with the full joint row q. */
+  placeBase(pose, z, q) {
+    const br = this.data.mission.baseToRoot;
+    const yaw = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(0, 0, 1), pose[2]);
+    const position = new THREE.Vector3().fromArray(br.position).applyQuaternion(yaw).add(new THREE.Vector3(pose[0], pose[1], z));
+    const rotation = yaw.clone().multiply(new THREE.Quaternion().fromArray(br.quaternion));
+    placeRobot(this.active, position.toArray(), rotation.toArray());
+    applyJoints(this.active, this.data.robot.jointNames, q);
+  }
+
+  /** Whole-mission playback at time t: a leg, a placement's setup or its arm trajectory. */
+  setMissionTime(time) {
+    const { segment, local } = missionSegmentAt(this.timeline, time);
+    this.segment = segment;
+    const places = this.data.placements;
+    this.marker.visible = false;
+    if (!segment) return;
+    if (segment.kind === 'leg') {
+      const leg = this.data.mission.legs[segment.leg];
+      // The arm in its transport configuration: where the next trajectory starts (or the last ended).
+      const q = leg.to >= 0 ? places[leg.to].waypoints[0] : places[leg.from].waypoints[places[leg.from].waypoints.length - 1];
+      this.placeBase(legPoseAt(leg, local), leg.z, q);
+      return;
+    }
+    const p = places[segment.placement];
+    placeRobot(this.active, p.rootPosition, p.rootQuaternion);
+    if (segment.kind === 'setup') {
+      applyJoints(this.active, this.data.robot.jointNames, p.waypoints[0]);
+      return;
+    }
+    applyJoints(this.active, this.data.robot.jointNames, interpolateRow(p.waypoints, p.times, local));
+    this.marker.position.fromArray(interpolatePath(p.focusPath, p.focusTimes, local).point);
+    this.marker.visible = this.layers.robot.visible !== false;
+  }
+
   /** Puts the selected robot at trajectory time t (s); renders at the next frame. */
   setTime(t) {
     const p = this.data.placements[this.selected];
     const time = this.playback.seek(t);
-    if (p) {
+    if (this.missionMode) {
+      this.setMissionTime(time);
+    } else if (p) {
       applyJoints(this.active, this.data.robot.jointNames, interpolateRow(p.waypoints, p.times, time));
       this.marker.position.fromArray(interpolatePath(p.focusPath, p.focusTimes, time).point);
     }

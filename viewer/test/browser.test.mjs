@@ -114,6 +114,55 @@ for (const file of reports) {
       });
       assert.ok(playing > 0, 'play advances the time');
 
+      // The mission (every planned report but the hand-written mesh_arm fixture has one): its
+      // legs are in the data, drawn on the floor, and the whole-mission playback drives the base.
+      const mission = await page.evaluate(() => {
+        const d = window.placecoverReport.data;
+        if (!d.mission) return null;
+        return { legs: d.mission.legs.map((l) => ({ from: l.from, to: l.to, poses: l.path.length / 3, time: l.time })),
+          order: d.mission.order, total: d.mission.total, complete: d.mission.complete };
+      });
+      if (name !== 'mesh_arm') {
+        assert.ok(mission, 'the report has the mission');
+        assert.equal(mission.order.length, info.placements, 'every placement in the order');
+        assert.ok(mission.legs.length >= info.placements - 1, `legs: ${JSON.stringify(mission.legs)}`);
+        assert.ok(mission.legs.every((l) => l.time === null || l.poses >= 2), 'every found leg has a path');
+        assert.ok(info.layers.includes('legs'), 'layer legs');
+      }
+      if (mission && mission.legs.some((l) => l.time > 0)) {
+        await page.evaluate(() => window.placecoverReport.setLayer('legs', false));
+        await settle(page);
+        const noLegs = await shot(page);
+        await page.evaluate(() => window.placecoverReport.setLayer('legs', true));
+        await settle(page);
+        assert.ok(pixelDiff(noLegs, await shot(page)) > 20, 'the legs are drawn');
+        const run = await page.evaluate(() => {
+          const api = window.placecoverReport;
+          if (!api.selectMission()) return null;
+          const tl = api.missionTimeline();
+          const seg = tl.segments.find((s) => s.kind === 'leg' && s.duration > 0);
+          const root = () => api.viewer.active.position.toArray();
+          api.setTime(seg.t0);
+          const a = root();
+          api.setTime(seg.t0 + 0.5 * seg.duration);
+          const mid = root();
+          api.setTime(seg.t0 + seg.duration);
+          const b = root();
+          api.setTime(seg.t0 + 0.5 * seg.duration);
+          return { duration: api.getDuration(), total: tl.duration, a, mid, b, kind: seg.kind };
+        });
+        assert.ok(run, 'the whole-mission playback is there');
+        if (mission.complete) assert.ok(Math.abs(run.duration - mission.total) <= 1e-3 * mission.total + 1e-3, `mission ${run.duration} s vs ${mission.total} s`);
+        const dist = (p, q) => Math.hypot(p[0] - q[0], p[1] - q[1]);
+        assert.ok(dist(run.a, run.b) > 1e-3 && dist(run.mid, run.a) > 1e-4 && dist(run.mid, run.b) > 1e-4,
+          `the base drives along the leg: ${JSON.stringify(run)}`);
+        await settle(page);
+        const midShot = await shot(page);
+        await page.evaluate(() => { window.placecoverReport.setTime(0); });
+        await settle(page);
+        assert.ok(pixelDiff(midShot, await shot(page)) > 50, 'the mission playback changes the picture');
+      }
+
       // Interactive: a mouse drag orbits the camera; a frame renders quickly even in software.
       const box = await page.locator('.view canvas').boundingBox();
       const before = await shot(page);

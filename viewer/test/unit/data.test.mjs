@@ -99,3 +99,22 @@ test('the speed chart data is optional and checked per joint', () => {
   a.placements[0].speed.ratio[1].pop();
   assert.throws(() => parseReportData(a), /placements\[0\]\.speed\.ratio\[1\]: expected one value per time/);
 });
+
+test('the mission block is optional and checked', async () => {
+  const { makeMissionDoc } = await import('./fixture.mjs');
+  assert.equal(parseReportData(makeDoc()).mission, null);
+  const d = parseReportData(makeMissionDoc());
+  assert.deepEqual(d.mission.order, [1, 0]);
+  assert.equal(d.mission.legs.length, 2);
+  assert.equal(d.mission.legs[0].from, -1);
+  assert.equal(d.mission.total, 23);
+  const a = makeMissionDoc();
+  a.mission.order = [2, 0];
+  assert.throws(() => parseReportData(a), /mission\.order\[0\]: no partial solution 2/);
+  const b = makeMissionDoc();
+  b.mission.legs[1].times = [0];
+  assert.throws(() => parseReportData(b), /mission\.legs\[1\]\.times: expected one time per path pose/);
+  const c = makeMissionDoc();
+  c.mission.legs[0].to = 5;
+  assert.throws(() => parseReportData(c), /mission\.legs\[0\]\.to: no partial solution 5/);
+});

@@ -45,3 +45,18 @@ export function makeDoc() {
     evaluation: null,
   };
 }
+
+/** makeDoc() with a mission: start -> #2 -> #1 (the second placement first). */
+export function makeMissionDoc() {
+  const doc = makeDoc();
+  doc.mission = {
+    objective: 'placements', motion: 'diff_drive', order: [1, 0], complete: true,
+    legs: [
+      { from: -1, to: 1, status: 'direct', length_m: 2, time_s: 3, z: 0, path: [-1, -1, 0, 0, -1, 0, 1, -1, 0], times: [0, 1.5, 3] },
+      { from: 1, to: 0, status: 'direct', length_m: 1, time_s: 2, z: 0, path: [1, -1, 0, 0, -1, Math.PI], times: [0, 2] },
+    ],
+    setup_time_s: 10, setup_per_placement_s: 5, base_travel_time_s: 5, arm_time_s: 8, total_time_s: 23,
+    travel_lower_bound_s: 4, base_to_root: { position: [0, 0, 0.1], quaternion_xyzw: [0, 0, 0, 1] },
+  };
+  return doc;
+}

@@ -45,3 +45,21 @@ test('Playback advances with its speed, loops and seeks within the duration', ()
   assert.equal(autoSpeed(3), 1);
   assert.equal(autoSpeed(0), 1);
 });
+
+test('the mission timeline drives each leg, sets up, then plays the arm', async () => {
+  const { parseReportData } = await import('../../src/data.js');
+  const { makeMissionDoc } = await import('./fixture.mjs');
+  const { legPoseAt, missionSegmentAt, missionTimeline } = await import('../../src/playback.js');
+  const d = parseReportData(makeMissionDoc());
+  const tl = missionTimeline(d.mission, d.placements);
+  assert.deepEqual(tl.segments.map((s) => [s.kind, s.placement, s.t0, s.duration]),
+    [['leg', 1, 0, 3], ['setup', 1, 3, 5], ['arm', 1, 8, 4], ['leg', 0, 12, 2], ['setup', 0, 14, 5], ['arm', 0, 19, 4]]);
+  assert.equal(tl.duration, 23);  // = total_time_s
+  const at = missionSegmentAt(tl, 13);
+  assert.equal(at.segment.kind, 'leg');
+  assert.equal(at.local, 1);
+  assert.equal(missionSegmentAt(tl, 99).segment.kind, 'arm');
+  assert.deepEqual(legPoseAt(d.mission.legs[0], 0.75), [-0.5, -1, 0]);
+  const half = legPoseAt(d.mission.legs[1], 1);
+  assert.ok(Math.abs(half[0] - 0.5) < 1e-12 && Math.abs(half[2] - Math.PI / 2) < 1e-12);
+});
