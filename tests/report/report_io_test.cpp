@@ -163,6 +163,7 @@ placements: {poses: [[0, 0, 0]]}
   doc["scenario"]["file"] = scenario.string();
   doc["joint_names"] = {"j1"};
   doc["partial_solutions"] = json::array();
+  doc.erase("mission");  // the humanoid's mission: no placement of the arm
   const json d = io::solutionReportData(doc, tmp.path() / "solution.json");
   const json& meshes = d["robot"]["meshes"];
   ASSERT_EQ(meshes.size(), 1U);  // one file, referenced twice

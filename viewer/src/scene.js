@@ -226,9 +226,6 @@ export function sceneBounds(data) {
   const c = data.candidates;
   for (let i = 0; i < c.count; ++i) box.expandByPoint(v.set(c.x[i], c.y[i], 0));
   for (const p of data.placements) box.expandByPoint(v.fromArray(p.rootPosition));
-  for (const l of data.mission?.legs ?? []) {
-    for (let i = 0; i < l.path.length; i += 3) box.expandByPoint(v.set(l.path[i], l.path[i + 1], l.z));
-  }
   if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, 0), new THREE.Vector3(1, 1, 1));
   return box;
 }
