@@ -20,3 +20,8 @@ target_link_libraries(bench_timing PRIVATE placecover::motion nlohmann_json::nlo
 add_executable(bench_mission mission_compare.cpp)
 target_link_libraries(bench_mission PRIVATE placecover::io_plan placecover::mission
                                             nlohmann_json::nlohmann_json placecover_warnings)
+
+# Objective time against objective placements on one scenario (issue 24; a plain executable:
+# bench_mission_objective SCENARIO.yaml [SEED]).
+add_executable(bench_mission_objective mission_objective.cpp)
+target_link_libraries(bench_mission_objective PRIVATE placecover::io_plan placecover_warnings)

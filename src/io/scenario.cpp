@@ -316,10 +316,8 @@ void readMission(const YamlNode& root, Scenario& s) {
     m["return"].fail("is true but 'start' is missing (the base returns to the start)");
   }
   spec.objective = m.getString("objective", "placements");
-  if (spec.objective == "time") {
-    m["objective"].fail("'time' is not implemented yet (expected placements)");
-  } else if (spec.objective != "placements") {
-    m["objective"].fail("unknown objective '" + spec.objective + "' (expected placements)");
+  if (spec.objective != "placements" && spec.objective != "time") {
+    m["objective"].fail("unknown objective '" + spec.objective + "' (expected placements | time)");
   }
   spec.leg_time_limit = m.getDoubleIn("leg_time_limit", spec.leg_time_limit,
                                       {0.0, limits::kMaxEdgeTimeLimit, true, "s"});

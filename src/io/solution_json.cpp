@@ -279,21 +279,30 @@ nlohmann::json missionToJson(const mission::Mission& m) {
     if (!l.leg.found()) leg["time_s"] = nullptr;
     legs.push_back(std::move(leg));
   }
-  return {{"objective", m.objective},
-          {"motion", m.motion},
-          {"start", m.has_start ? pose2(m.start) : nlohmann::json(nullptr)},
-          {"return", m.return_to_start},
-          {"order", m.order},
-          {"legs", std::move(legs)},
-          {"complete", m.complete},
-          {"setup_time_s", m.setup_time_s},
-          {"base_travel_time_s", m.base_travel_time_s},
-          {"arm_time_s", m.arm_time_s},
-          {"total_time_s", m.total_time_s},
-          {"travel_lower_bound_s", m.lower_bound_s},
-          {"pairs_planned", m.pairs_planned},
-          {"pairs_total", m.pairs_total},
-          {"tour_rounds", m.tour_rounds}};
+  nlohmann::json out = {{"objective", m.objective},
+                        {"motion", m.motion},
+                        {"start", m.has_start ? pose2(m.start) : nlohmann::json(nullptr)},
+                        {"return", m.return_to_start},
+                        {"order", m.order},
+                        {"legs", std::move(legs)},
+                        {"complete", m.complete},
+                        {"setup_time_s", m.setup_time_s},
+                        {"base_travel_time_s", m.base_travel_time_s},
+                        {"arm_time_s", m.arm_time_s},
+                        {"total_time_s", m.total_time_s},
+                        {"travel_lower_bound_s", m.lower_bound_s},
+                        {"pairs_planned", m.pairs_planned},
+                        {"pairs_total", m.pairs_total},
+                        {"tour_rounds", m.tour_rounds}};
+  if (m.objective == "time") {
+    nlohmann::json pareto = nlohmann::json::array();
+    for (const auto& [placements, total] : m.pareto) {
+      pareto.push_back({{"placements", placements}, {"total_time_s", total}});
+    }
+    out["search"] = {
+        {"moves", m.search_moves}, {"accepted", m.search_accepted}, {"pareto", std::move(pareto)}};
+  }
+  return out;
 }
 }  // namespace
 

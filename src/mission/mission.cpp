@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "placecover/core/error.hpp"
+#include "placecover/core/hash.hpp"
 #include "placecover/core/rng.hpp"
 #include "placecover/core/timer.hpp"
 #include "placecover/coverage/tour_solver.hpp"
@@ -54,6 +55,25 @@ std::vector<Pair> legsOf(const Graph& g, const std::vector<int>& order) {
   return legs;
 }
 
+// A leg's cache key: its endpoints' values.
+std::array<double, 6> legKey(const Pose2& a, const Pose2& b) {
+  return {a.x(), a.y(), a.z(), b.x(), b.y(), b.z()};
+}
+
+// The leg's stream: a hash of its endpoints, so that a leg depends only on where it goes (not on
+// the indices of its placements), and a cached leg is the one a fresh run would plan.
+std::uint64_t legSeed(std::uint64_t seed, const Pose2& a, const Pose2& b) {
+  Hasher h;
+  for (int k = 0; k < 3; ++k) h.value(a[k]);
+  for (int k = 0; k < 3; ++k) h.value(b[k]);
+  return deriveSeed(seed, {kLegStream, h.digest()});
+}
+
+// Lexicographic order of poses: a symmetric leg is planned from the smaller end.
+bool poseLess(const Pose2& a, const Pose2& b) {
+  return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+}
+
 }  // namespace
 
 std::vector<int> orderPlacements(const Eigen::MatrixXd& cost, bool closed, int max_exact) {
@@ -79,6 +99,16 @@ double orderCost(const Eigen::MatrixXd& cost, const std::vector<int>& order, boo
   }
   if (closed) t += cost(prev, 0);
   return t;
+}
+
+Eigen::AlignedBox2d samplingBounds(const std::vector<Pose2>& poses, const robot::BaseModel& base,
+                                   double margin) {
+  if (base.motion == robot::BaseMotion::kCar) margin = std::max(margin, 2.0 * base.turning_radius);
+  Eigen::AlignedBox2d box;
+  for (const Pose2& p : poses) box.extend(p.head<2>());
+  box.min().array() -= margin;
+  box.max().array() += margin;
+  return box;
 }
 
 Mission planMission(std::shared_ptr<const constraints::StateValidator> validator,
@@ -115,13 +145,9 @@ Mission planMission(std::shared_ptr<const constraints::StateValidator> validator
   BasePlannerSettings& ps = settings.planner;
   ps.time_limit = spec.leg_time_limit;
   ps.max_samples = spec.leg_max_samples;
-  if (base.motion == robot::BaseMotion::kCar) {
-    ps.margin = std::max(ps.margin, 2.0 * base.turning_radius);  // room for the car's turns
-  }
   if (ps.bounds.isEmpty()) {
-    for (int i = g.has_start ? 0 : 1; i < n; ++i) ps.bounds.extend(g.poses[i].head<2>());
-    ps.bounds.min().array() -= ps.margin;
-    ps.bounds.max().array() += ps.margin;
+    ps.bounds =
+        samplingBounds({g.poses.begin() + (g.has_start ? 0 : 1), g.poses.end()}, base, ps.margin);
   }
   const double z = placements.front().translation().z();
 
@@ -157,17 +183,39 @@ Mission planMission(std::shared_ptr<const constraints::StateValidator> validator
       }
     }
     if (todo.empty()) break;
+    // The direction each leg is planned in: a symmetric leg from its smaller end.
+    std::vector<Pair> dirs;
     std::vector<BaseLeg> legs(todo.size());
-    tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t t) {
+    std::vector<std::size_t> fresh;
+    for (std::size_t t = 0; t < todo.size(); ++t) {
+      const auto [i, j] = todo[t];
+      dirs.push_back(g.symmetric && poseLess(g.poses[j], g.poses[i]) ? Pair{j, i} : Pair{i, j});
+      const auto [u, v] = dirs.back();
+      const BaseLeg* cached = nullptr;
+      if (settings.cache) {
+        const auto hit = settings.cache->legs.find(legKey(g.poses[u], g.poses[v]));
+        if (hit != settings.cache->legs.end()) cached = &hit->second;
+      }
+      if (cached) {
+        legs[t] = *cached;
+      } else {
+        fresh.push_back(t);
+      }
+    }
+    tbb::parallel_for(std::size_t{0}, fresh.size(), [&](std::size_t f) {
       auto& planner = planners.local();
       if (!planner) planner = std::make_unique<BasePlanner>(validator, model, ps, z);
-      const auto [i, j] = todo[t];
-      const std::uint64_t s = deriveSeed(
-          seed, {kLegStream, static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(j)});
-      legs[t] = planner->plan(g.poses[i], g.poses[j], s);
+      const auto [u, v] = dirs[fresh[f]];
+      legs[fresh[f]] = planner->plan(g.poses[u], g.poses[v], legSeed(seed, g.poses[u], g.poses[v]));
     });
-    for (std::size_t t = 0; t < todo.size(); ++t) known[todo[t]] = std::move(legs[t]);
-    m.pairs_planned += todo.size();
+    for (std::size_t t : fresh) {
+      const auto [u, v] = dirs[t];
+      if (settings.cache) settings.cache->legs[legKey(g.poses[u], g.poses[v])] = legs[t];
+    }
+    for (std::size_t t = 0; t < todo.size(); ++t) {
+      known[todo[t]] = dirs[t].first == todo[t].first ? std::move(legs[t]) : reversed(legs[t]);
+    }
+    m.pairs_planned += fresh.size();
   }
 
   for (int k : order) m.order.push_back(k - 1);

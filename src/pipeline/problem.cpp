@@ -10,6 +10,7 @@
 #include "placecover/core/timer.hpp"
 #include "placecover/geometry/surface_sampling.hpp"
 #include "placecover/motion/time_parameterization.hpp"
+#include "placecover/pipeline/mission_search.hpp"
 #include "placecover/pipeline/registry.hpp"
 #include "placecover/pipeline/timing.hpp"
 #include "placecover/placement/candidates.hpp"
@@ -21,24 +22,6 @@ namespace placecover::pipeline {
 
 namespace {
 constexpr std::uint64_t kTargetStream = 0x7a46;
-constexpr std::uint64_t kMissionStream = 0x3155;
-
-// The mission over the timed partial solutions (after the plan, so the plan does not depend on
-// it): when the robot has a base model, in mode best, or in mode paper when the scenario has a
-// `mission:` section (mode paper's output stays as it was otherwise).
-void planMissionOf(placement::Solution& solution, const PreparedProblem& p,
-                   const PlannerConfig& config) {
-  if (!p.robot->base().given() || solution.interrupted) return;
-  if (config.algorithm.mode == "paper" && !p.mission.given) return;
-  std::vector<Eigen::Isometry3d> poses;
-  std::vector<double> arm;
-  for (const auto& part : solution.partials) {
-    poses.push_back(part.X_WB);
-    arm.push_back(part.timing.duration_s);
-  }
-  solution.mission = mission::planMission(p.validator, p.robot->base(), poses, arm, p.mission,
-                                          deriveSeed(p.seed, {kMissionStream}));
-}
 }  // namespace
 
 placement::CombinedSettings combinedSettings(const PlannerConfig& c) {
@@ -330,7 +313,11 @@ placement::Solution plan(const PreparedProblem& p, const PlannerConfig& config,
   timing.standoff = config.task.standoff;
   timing.wrap_continuous = config.algorithm.continuous_joints == "wrap";
   timeSolution(solution, *p.validator, p.timing_limits, timing, p.targets.get());
-  planMissionOf(solution, p, config);
+  if (p.mission.objective == "time") {
+    improveMissionTime(solution, p, config, planners, timing);
+  } else {
+    planMissionOf(solution, p, config);
+  }
   return solution;
 }
 

@@ -7,6 +7,7 @@
 
 #include "placecover/core/timer.hpp"
 #include "placecover/placement/lazy_greedy.hpp"
+#include "placecover/placement/partial_edit.hpp"
 #include "placecover/placement/set_cover.hpp"
 
 namespace placecover::placement {
@@ -91,6 +92,8 @@ std::vector<int> selectPlacements(VerifiedRelation& rel, std::size_t n_points, s
   return picks;
 }
 
+}  // namespace
+
 void addPlanTotals(Solution& sol, const coverage::CoveragePlan& plan) {
   ++sol.poses_planned;
   sol.guards_found += static_cast<std::size_t>(plan.selected_guards);
@@ -100,7 +103,20 @@ void addPlanTotals(Solution& sol, const coverage::CoveragePlan& plan) {
   sol.tsp_s += plan.tsp_seconds;
 }
 
-}  // namespace
+void handToNearestGuard(coverage::CoveragePlan& plan, int t, const coverage::TargetPoints& T) {
+  if (std::binary_search(plan.covered.begin(), plan.covered.end(), t)) return;
+  std::size_t best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t q = 0; q < plan.guards.size(); ++q) {
+    const double d = (plan.guards[q].p_W - T.p_W[static_cast<std::size_t>(t)]).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = q;
+    }
+  }
+  plan.guards[best].covered.push_back(t);
+  plan.covered.insert(std::upper_bound(plan.covered.begin(), plan.covered.end(), t), t);
+}
 
 Solution planVerified(const CombinedProblem& problem, const CombinedSettings& settings,
                       const VerifiedPlanSettings& verified,
@@ -214,19 +230,7 @@ int pruneRedundantPartials(Solution& sol, const coverage::TargetPoints& T, doubl
     for (int t : mine) {
       for (std::size_t j = 0; j < n; ++j) {
         if (!keep[j] || !reach[j].test(static_cast<std::size_t>(t))) continue;
-        auto& plan = sol.partials[j].plan;
-        if (std::binary_search(plan.covered.begin(), plan.covered.end(), t)) break;
-        std::size_t best = 0;
-        double best_d = std::numeric_limits<double>::infinity();
-        for (std::size_t q = 0; q < plan.guards.size(); ++q) {
-          const double d = (plan.guards[q].p_W - T.p_W[static_cast<std::size_t>(t)]).norm();
-          if (d < best_d) {
-            best_d = d;
-            best = q;
-          }
-        }
-        plan.guards[best].covered.push_back(t);
-        plan.covered.insert(std::upper_bound(plan.covered.begin(), plan.covered.end(), t), t);
+        handToNearestGuard(sol.partials[j].plan, t, T);
         break;
       }
     }

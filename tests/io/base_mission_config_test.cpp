@@ -117,6 +117,9 @@ TEST(MissionConfig, ReadsTheSection) {
   EXPECT_EQ(s.mission.start, Eigen::Vector3d(1, 2, 0.5));
   EXPECT_EQ(s.mission.leg_max_samples, 500U);
   EXPECT_EQ(s.mission.objective, "placements");
+  const Scenario t =
+      loadScenarioText(scenarioText("mission: {objective: time}\n"), "/tmp/m/scenario.yaml");
+  EXPECT_EQ(t.mission.objective, "time");
 }
 
 TEST(MissionConfig, BadValuesNameFileAndKey) {
@@ -127,7 +130,6 @@ TEST(MissionConfig, BadValuesNameFileAndKey) {
   EXPECT_NE(no_start.find("mission.return"), std::string::npos) << no_start;
   EXPECT_NE(no_start.find("scenario.yaml"), std::string::npos) << no_start;
   EXPECT_NE(err("mission: {start: [1, 2]}\n").find("mission.start"), std::string::npos);
-  EXPECT_NE(err("mission: {objective: time}\n").find("not implemented"), std::string::npos);
   EXPECT_NE(err("mission: {objective: fast}\n").find("mission.objective"), std::string::npos);
   EXPECT_NE(err("mission: {leg_time_limit: 0}\n").find("leg_time_limit"), std::string::npos);
   EXPECT_NE(err("mission: {speed: 1}\n").find("speed"), std::string::npos);

@@ -6,9 +6,12 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "placecover/constraints/state_validator.hpp"
@@ -22,8 +25,10 @@ struct MissionSpec {
   bool given = false;      ///< the scenario has a `mission:` section
   bool has_start = false;  ///< `start` given
   Pose2 start = Pose2::Zero();
-  bool return_to_start = false;          ///< `return: true` (needs a start)
-  std::string objective = "placements";  ///< placements (the only one so far)
+  bool return_to_start = false;  ///< `return: true` (needs a start)
+  /// placements (the plan's cover as it is) | time (pipeline::improveMissionTime: local search
+  /// over the cover on setup + travel + arm time)
+  std::string objective = "placements";
   /// s per leg search (BasePlannerSettings::time_limit): a safety net; the sample budget is
   /// meant to end a search first, so that legs do not depend on the machine's speed
   double leg_time_limit = 10.0;
@@ -58,12 +63,28 @@ struct Mission {
   int tour_rounds = 0;          ///< lazy rounds (tour on bounds, plan its legs)
   double lower_bound_s = 0.0;   ///< tour cost with unplanned legs at their lower bounds
   double planning_s = 0.0;      ///< wall time of planMission (s)
+  /// objective time: the local search over the cover (pipeline::improveMissionTime).
+  int search_moves = 0;     ///< candidate moves evaluated (coverage planned, mission re-solved)
+  int search_accepted = 0;  ///< moves that lowered the total and were kept
+  /// The best total time (s) the search saw per number of placements (ascending placements),
+  /// each entry a cover of the same points: the (placements, mission time) trade-off.
+  std::vector<std::pair<int, double>> pareto;
+};
+
+/// Legs planned by earlier planMission calls, keyed by their endpoints (exact pose values), so
+/// that re-solving the tour over a changed set of placements plans only the new pairs. A leg
+/// depends only on its endpoints, the planner settings and the seed, so a cached leg is the one
+/// planMission would plan again. Not thread-safe (planMission fills it between its parallel
+/// rounds); use it with one validator, base, settings and seed only.
+struct LegCache {
+  std::map<std::array<double, 6>, BaseLeg> legs;
 };
 
 /// Settings of planMission beyond the spec.
 struct MissionSettings {
   BasePlannerSettings planner;    ///< time_limit / max_samples overwritten from the spec
   int max_exact_placements = 13;  ///< Held-Karp up to this many placements, 2-opt + Or-opt above
+  LegCache* cache = nullptr;      ///< legs to reuse and extend (null: plan every leg afresh)
 };
 
 /// The order of @p n placements (nodes 1..n of @p cost, node 0 the start) on the (n+1)^2 cost
@@ -74,6 +95,11 @@ std::vector<int> orderPlacements(const Eigen::MatrixXd& cost, bool closed, int m
 
 /// Cost of visiting @p order (nodes 1..n) from node 0 on @p cost, back to 0 when @p closed.
 double orderCost(const Eigen::MatrixXd& cost, const std::vector<int>& order, bool closed);
+
+/// The region the legs' searches sample (BasePlannerSettings::bounds): the box of @p poses
+/// (x, y) grown by @p margin, for a car by at least two turning radii (room for its turns).
+Eigen::AlignedBox2d samplingBounds(const std::vector<Pose2>& poses, const robot::BaseModel& base,
+                                   double margin = 2.0);
 
 /// Plans the mission over the base poses @p placements (world; in partial solution order) with
 /// arm times @p arm_times (s, one per placement): order by lazy tour on travel time, legs planned
