@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "placecover/constraints/state_validator.hpp"
 #include "placecover/core/log.hpp"
 #include "placecover/core/rng.hpp"
+#include "placecover/geometry/mesh.hpp"
 #include "placecover/io/robot_config.hpp"
 #include "placecover/robot/ik.hpp"
 #include "placecover/robot/kinematics.hpp"
@@ -180,6 +182,29 @@ void buildWall(benchmark::State& state, const Scenario* s) {
   state.counters["triangles"] = static_cast<double>(wall.size());
 }
 
+// The humanoid beside the conveyor scenario's belt A (a 4 x 0.6 x 0.8 m box mesh), base 0.7 m
+// south of the belt's axis facing it; robot shapes padded by @p padding (0: plain contact).
+// Random configurations, FK + environment contact per call.
+void conveyorContact(benchmark::State& state, const Scenario* s, double padding) {
+  pc::geometry::TriangleMesh belt = pc::geometry::makeBox(Eigen::Vector3d(4.0, 0.6, 0.8));
+  for (auto& v : belt.vertices) v.z() += 0.4;
+  pc::collision::CollisionSettings settings;
+  settings.padding.links = padding;
+  const pc::collision::CollisionModel model(s->robot, {{"belt_a", belt}}, settings);
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.0, -0.7, 0.0);
+  X_WB.linear() =
+      Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  pc::robot::RobotData rd(*s->robot);
+  pc::collision::CollisionData cd(model);
+  std::size_t i = 0, hits = 0;
+  for (auto _ : state) {
+    pc::robot::forwardKinematics(*s->robot, rd, s->configs[i++ % s->configs.size()]);
+    hits += pc::collision::environmentCollision(model, cd, rd, X_WB) ? 1 : 0;
+  }
+  state.counters["colliding"] = static_cast<double>(hits) / static_cast<double>(i);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -194,6 +219,10 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("Validity/" + s.name).c_str(), validity, p, 0.0);
     benchmark::RegisterBenchmark(("ValidityClearance1cm/" + s.name).c_str(), validity, p, 0.01);
     benchmark::RegisterBenchmark(("ValidityClearance10cm/" + s.name).c_str(), validity, p, 0.1);
+    if (s.name == "humanoid") {
+      benchmark::RegisterBenchmark("FkConveyorContact/humanoid", conveyorContact, p, 0.0);
+      benchmark::RegisterBenchmark("FkConveyorPadded1cm/humanoid", conveyorContact, p, 0.01);
+    }
     benchmark::RegisterBenchmark(("FkWall100kDistance/" + s.name).c_str(), environmentDistance, p)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("BuildModelAcm5000/" + s.name).c_str(), buildModel, p)
