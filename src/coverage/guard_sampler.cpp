@@ -3,11 +3,14 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
 
 #include "placecover/core/rng.hpp"
+#include "placecover/robot/joint_space.hpp"
+#include "placecover/robot/kinematics.hpp"
 
 namespace placecover::coverage {
 
@@ -53,6 +56,54 @@ Candidate makeCandidate(const PlacementContext& ctx, Scratch& s, const Eigen::Ve
     cand.new_points += st == 1 ? 1 : 0;
   }
   return cand;
+}
+// The configuration of @p g nearest the seed(s) it can reach (RandomGuardSettings::align_distance):
+// a guard from another IK branch than its neighbours makes the tour's edges to it long searches.
+void alignBranches(const PlacementContext& ctx, const RandomGuardSettings& settings, Scratch& s,
+                   const std::vector<std::uint8_t>& state, std::vector<Guard>& guards) {
+  const auto& validator = *ctx.validator;
+  const auto& model = validator.robot();
+  const robot::JointSpace space(model, settings.ik.wrap_continuous);
+  robot::IkSettings ik_settings = settings.ik;
+  ik_settings.max_attempts = 1;  // from the seed only: no random restart
+  robot::IkSolver ik(model, ik_settings);
+  Rng unused(0);
+  const auto accept = [&](const Eigen::VectorXd& q) {
+    return validator.isValid(s.validator_data, q, ctx.X_WB);
+  };
+  const double far = settings.align_distance;
+  for (std::size_t k = 0; k < guards.size(); ++k) {
+    Guard& g = guards[k];
+    std::vector<std::pair<double, std::size_t>> near;  // other guards by focus distance
+    for (std::size_t j = 0; j < guards.size(); ++j) {
+      if (j != k) near.emplace_back((guards[j].p_W - g.p_W).squaredNorm(), j);
+    }
+    const auto n_near = std::min(near.size(), static_cast<std::size_t>(settings.align_neighbours));
+    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(n_near), near.end());
+    std::vector<const Eigen::VectorXd*> seeds{&model.transport()};
+    for (std::size_t m = 0; m < n_near; ++m) seeds.push_back(&guards[near[m].second].q);
+    const bool is_far = std::all_of(seeds.begin(), seeds.end(), [&](const Eigen::VectorXd* q) {
+      return space.distance(*q, g.q) > far;
+    });
+    if (!is_far) continue;
+    robot::toolForwardKinematics(model, s.robot_data, g.q);
+    robot::IkTarget target;
+    target.kind = robot::IkTaskKind::kPositionAxis;
+    target.p_BT = s.robot_data.X_BT.translation();
+    target.direction_B = s.robot_data.X_BT.linear() * model.tool().axis_T;
+    target.axis_tolerance = 0.0;
+    for (const Eigen::VectorXd* seed : seeds) {
+      const robot::IkResult res = ik.solve(s.robot_data, target, *seed, unused, accept);
+      if (!res.ok() || !(space.distance(*seed, res.q) < space.distance(*seed, g.q))) continue;
+      Candidate cand = makeCandidate(ctx, s, res.q, state);
+      if (!std::includes(cand.guard.covered.begin(), cand.guard.covered.end(), g.covered.begin(),
+                         g.covered.end())) {
+        continue;
+      }
+      g = std::move(cand.guard);
+      break;
+    }
+  }
 }
 }  // namespace
 
@@ -117,6 +168,9 @@ std::vector<Guard> RandomGuardSampler::select(const PlacementContext& ctx,
     for (int h : best->guard.covered) state[static_cast<std::size_t>(h)] = 2;
     std::erase_if(uncovered, [&](int t) { return state[static_cast<std::size_t>(t)] == 2; });
     guards.push_back(std::move(best->guard));
+  }
+  if (settings_.align_distance > 0.0) {
+    alignBranches(ctx, settings_, scratch.local(), state, guards);
   }
   return guards;
 }

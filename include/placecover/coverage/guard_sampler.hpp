@@ -22,6 +22,13 @@ struct RandomGuardSettings {
   int f_max = 10;                       ///< consecutive failures before giving up
   double sample_radius_fraction = 0.5;  ///< candidates within this fraction of delta (tangent)
   robot::IkSettings ik{.max_iterations = 40, .max_attempts = 4};
+  /// Branch alignment (mode best): after the selection, a guard whose configuration lies more
+  /// than align_distance (rad, joint-space norm) from the transport configuration and from the
+  /// guards whose focus is nearest to its own gets one IK attempt seeded from each of them for
+  /// its own tool origin and axis; the first valid one that keeps every point the guard covers
+  /// and lies nearer to its seed replaces it. Off at 0 (the paper).
+  double align_distance = 0.0;
+  int align_neighbours = 3;  ///< guards tried as seeds besides the transport configuration
 };
 
 /// Algorithm 4: pick a random uncovered point, sample n_guards IK candidates near it (tool axis

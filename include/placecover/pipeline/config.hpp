@@ -20,12 +20,13 @@ struct AlgorithmConfig {
   /// Algorithm 2 queries the map by position only, as in the paper (false), or with the tool
   /// facing the surface (true; needs a densely sampled map).
   bool orientation_aware{};
-  int n_guards{};                    ///< guard candidates per sampled point (guards random)
-  int f_max{};                       ///< consecutive guard failures before stopping (random)
-  double edge_time_limit{};          ///< s, per BiRRT edge (edges birrt_*)
-  int simplification_steps{};        ///< OMPL shortcutting effort (edges birrt_*)
-  int max_placements{};              ///< 0: no limit
-  double coverage_target{};          ///< stop at this fraction of the points (1: all)
+  int n_guards{};              ///< guard candidates per sampled point (guards random)
+  int f_max{};                 ///< consecutive guard failures before stopping (random)
+  double guard_align{};        ///< rad: guards this far from their seeds are re-solved (0: off)
+  double edge_time_limit{};    ///< s, per BiRRT edge (edges birrt_*)
+  int simplification_steps{};  ///< OMPL shortcutting effort (edges birrt_*)
+  int max_placements{};        ///< 0: no limit
+  double coverage_target{};    ///< stop at this fraction of the points (1: all)
   std::uint64_t edge_max_samples{};  ///< BiRRT sample budget per edge (edges birrt_*)
   double edge_check_step{};          ///< rad or m: dense re-validation step of edge paths
   double blend_deviation{};  ///< rad or m per joint: largest blend deviation of the timing step
