@@ -148,8 +148,9 @@ TEST(Settings, StrategiesDeclareTheirOwnRows) {
   EXPECT_EQ(rowsOf("improve", "ilp"), std::set<std::string>{"algorithm.ilp_time_limit"});
   EXPECT_EQ(rowsOf("edges", "birrt_lazy"), rowsOf("edges", "birrt_eager"));
   EXPECT_EQ(rowsOf("edges", "birrt_lazy").count("algorithm.edge_time_limit"), 1U);
-  EXPECT_EQ(rowsOf("guards", "random"),
-            (std::set<std::string>{"algorithm.n_guards", "algorithm.f_max"}));
+  EXPECT_EQ(
+      rowsOf("guards", "random"),
+      (std::set<std::string>{"algorithm.n_guards", "algorithm.f_max", "algorithm.guard_align"}));
   EXPECT_TRUE(rowsOf("tour", "mst").empty());
   for (const SettingRow& r : coreSettings()) EXPECT_NE(r.path, "algorithm.edge_time_limit");
   const std::vector<std::string> keys = sectionKeys("algorithm");
