@@ -89,6 +89,7 @@ TEST(GuardAlignment, KeepsEveryGuardsPointsAndToolAxisWithValidConfigurationsNea
     EXPECT_LT((a.p_W - b.p_W).norm(), 1e-3) << "guard " << k;
     EXPECT_GT(space.distance(a.q, b.q), 0.0);
   }
+  EXPECT_GE(moved, 1);  // this scene has a guard in another branch (seed 1, stream 7)
   // Deterministic: the same guards again.
   const std::vector<Guard> again = scene.select(1.0);
   ASSERT_EQ(again.size(), aligned.size());
