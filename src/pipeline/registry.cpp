@@ -139,6 +139,7 @@ placement::VerifiedPlanSettings verifiedPlanSettings(const PlannerConfig& config
   vs.improve = findStrategy("improve", al.improve).improve(config);
   vs.verify.reach_dilation = al.reach_dilation;
   vs.verify.ik.max_attempts = al.verify_ik_attempts;
+  vs.verify.ik.wrap_continuous = al.continuous_joints == "wrap";  // as the guard sampler's IK
   vs.verify.slack_fraction = al.verify_slack;
   vs.verify.quick_reject = al.verify_quick_reject;
   vs.prune_redundant = al.prune_redundant;

@@ -73,7 +73,8 @@ constexpr SettingRow kRows[] = {
     choice("algorithm.continuous_joints", PLACECOVER_FIELD(algorithm.continuous_joints), "wrap",
            "wrap|bounded",
            "continuous joints wrap across +-pi (SO(2), the short way) or stay in [-pi, pi]")
-        .perMode("bounded"),
+        .perMode("bounded")
+        .verifies(),
     flag("algorithm.prune_guards", PLACECOVER_FIELD(algorithm.prune_guards), true,
          "drop redundant guards before planning edges")
         .perMode(false),

@@ -14,6 +14,7 @@
 #include "placecover/core/error.hpp"
 #include "placecover/io/config_json.hpp"
 #include "placecover/io/scenario_run.hpp"
+#include "placecover/pipeline/bound.hpp"
 #include "placecover/pipeline/problem.hpp"
 #include "placecover/pipeline/registry.hpp"
 #include "placecover/pipeline/settings.hpp"
@@ -414,6 +415,21 @@ TEST(Registry, SelectorAndImproveFactoriesNameWhatTheyBuild) {
     c.algorithm.relation = name;
     EXPECT_NE(makeRelation(c), nullptr) << name;
   }
+}
+
+// The verified relation's IK wraps continuous joints as the guard sampler's does
+// (algorithm.continuous_joints: wrap steps across +-pi instead of stopping there), and the
+// relation's cache key tells the two apart.
+TEST(Registry, VerifiedRelationIkWrapsContinuousJointsWithTheSetting) {
+  PlannerConfig c;
+  ASSERT_EQ(c.algorithm.continuous_joints, "wrap");
+  EXPECT_TRUE(verifiedPlanSettings(c).verify.ik.wrap_continuous);
+  const std::uint64_t wrap_key = relationSettingsKey(c);
+  c.algorithm.continuous_joints = "bounded";
+  EXPECT_FALSE(verifiedPlanSettings(c).verify.ik.wrap_continuous);
+  EXPECT_NE(relationSettingsKey(c), wrap_key);
+  ASSERT_NE(findSetting("algorithm.continuous_joints"), nullptr);
+  EXPECT_TRUE(affectsRelation(*findSetting("algorithm.continuous_joints")));
 }
 
 // A map the user gives is checked in pipeline::prepare (the CLI's and Python's one path): it
