@@ -93,8 +93,9 @@ std::uint64_t environmentHash(const std::vector<collision::EnvironmentMesh>& env
   return h.digest();
 }
 
-reachability::BuildSettings buildSettingsOf(const MapConfig& map) {
+reachability::BuildSettings buildSettingsOf(const MapConfig& map, bool continuous_free = false) {
   reachability::BuildSettings bs;
+  bs.manipulability.continuous_free = continuous_free;
   bs.resolution = map.resolution;
   bs.samples = map.samples;
   bs.num_directions = map.directions;
@@ -177,9 +178,10 @@ void checkMap(const reachability::ReachabilityMap& map, const collision::Collisi
 }
 
 void attachMap(PreparedWorld& w, const Problem& problem, const MapConfig& map,
-               const StatusCallback& status) {
+               const StatusCallback& status, bool continuous_free) {
   Stopwatch map_time;
   w.map_config = map;
+  w.map_continuous_free = continuous_free;
   if (problem.map || !problem.map_file.empty()) {
     std::shared_ptr<const reachability::ReachabilityMap> given = problem.map;
     w.map_file = problem.map_file.string();
@@ -192,7 +194,7 @@ void attachMap(PreparedWorld& w, const Problem& problem, const MapConfig& map,
     w.map = std::move(given);
     w.map_origin = MapOrigin::kGiven;
   } else {
-    const reachability::BuildSettings bs = buildSettingsOf(map);
+    const reachability::BuildSettings bs = buildSettingsOf(map, continuous_free);
     const auto file = reachability::cacheFile(*w.collision, bs);
     if (status) status("reachability map: " + file.string());
     auto cached = reachability::loadOrBuildMap(*w.collision, bs);
@@ -254,7 +256,8 @@ PreparedProblem prepare(const Problem& problem, const PlannerConfig& config,
        (prev->map_config.resolution == config.map.resolution &&
         prev->map_config.samples == config.map.samples &&
         prev->map_config.directions == config.map.directions &&
-        prev->map_config.seed == config.map.seed))) {
+        prev->map_config.seed == config.map.seed &&
+        prev->map_continuous_free == (config.algorithm.continuous_joints == "wrap")))) {
     PreparedProblem p = reseed(*prev, problem, config);
     p.map_seconds = 0.0;
     p.prepare_seconds = total.seconds();
@@ -266,7 +269,7 @@ PreparedProblem prepare(const Problem& problem, const PlannerConfig& config,
       prepareQuery(p, candidatePoses(problem), nullptr, config.seed, problem.source);
   p.mission = problem.mission;
   p.targets = targetsOf(problem, config);
-  attachMap(p, problem, config.map, options.status);
+  attachMap(p, problem, config.map, options.status, config.algorithm.continuous_joints == "wrap");
   p.prepare_seconds = total.seconds();
   return p;
 }

@@ -18,6 +18,7 @@
 #include "placecover/core/rng.hpp"
 #include "placecover/core/timer.hpp"
 #include "placecover/robot/ik.hpp"
+#include "placecover/robot/joint_space.hpp"
 #include "voxel_accumulator.hpp"
 
 namespace placecover::reachability {
@@ -227,6 +228,11 @@ std::uint64_t mapHash(const collision::CollisionModel& collision, const BuildSet
   h.value(s.manipulability.rotation_weight);
   h.value(static_cast<int>(s.manipulability.penalize_joint_limits));
   h.value(s.manipulability.joint_limit_k);
+  // Only where it changes the qualities, so that the other maps keep their keys (and files).
+  if (s.manipulability.penalize_joint_limits && s.manipulability.continuous_free &&
+      robot::JointSpace(collision.robot(), true).any()) {
+    h.str("continuous-free");
+  }
   return h.digest();
 }
 

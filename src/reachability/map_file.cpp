@@ -95,7 +95,9 @@ void writeHeader(Writer& w, const ReachabilityMap& map, std::size_t raw, std::si
   w.put(m.max_manipulability);
   w.put(static_cast<std::uint32_t>(m.manipulability.kind));
   w.put(m.manipulability.rotation_weight);
-  w.put(static_cast<std::uint32_t>(m.manipulability.penalize_joint_limits));
+  // 0: no penalty, 1: every joint's limits, 2: continuous joints left out (continuous_free).
+  w.put(static_cast<std::uint32_t>(
+      m.manipulability.penalize_joint_limits ? (m.manipulability.continuous_free ? 2 : 1) : 0));
   w.put(m.manipulability.joint_limit_k);
   w.put(g.resolution);
   for (int i = 0; i < 3; ++i) w.put(static_cast<std::int32_t>(g.min_key[i]));
@@ -140,7 +142,10 @@ Header readHeader(Reader& r) {
   }
   m.manipulability.kind = static_cast<robot::ManipulabilityKind>(kind);
   m.manipulability.rotation_weight = r.get<double>("rotation weight");
-  m.manipulability.penalize_joint_limits = r.get<std::uint32_t>("joint-limit penalty") != 0;
+  const auto penalty = r.get<std::uint32_t>("joint-limit penalty");
+  if (penalty > 2) r.fail("corrupt header: joint-limit penalty " + std::to_string(penalty));
+  m.manipulability.penalize_joint_limits = penalty != 0;
+  m.manipulability.continuous_free = penalty == 2;
   m.manipulability.joint_limit_k = r.get<double>("joint-limit k");
   h.grid.resolution = r.get<double>("resolution");
   for (int i = 0; i < 3; ++i) h.grid.min_key[i] = r.get<std::int32_t>("grid origin");

@@ -87,11 +87,18 @@ void toolJacobian(const RobotModel& model, RobotData& data, const Eigen::VectorX
   }
 }
 
-double jointLimitPenalty(const RobotModel& model, const Eigen::VectorXd& q, double k) {
+double jointLimitPenalty(const RobotModel& model, const Eigen::VectorXd& q, double k,
+                         bool continuous_free) {
   double prod = 1.0;
   const auto& lo = model.lowerLimits();
   const auto& hi = model.upperLimits();
+  const auto& planning = model.planningJoints();
   for (Eigen::Index i = 0; i < q.size(); ++i) {
+    if (continuous_free &&
+        model.joints()[static_cast<std::size_t>(planning[static_cast<std::size_t>(i)])].type ==
+            JointType::kContinuous) {
+      continue;  // no stops (robot::JointSpace's rule)
+    }
     const double range = hi[i] - lo[i];
     if (range <= 0.0) continue;
     prod *= std::max(0.0, (q[i] - lo[i]) * (hi[i] - q[i])) / (range * range);
@@ -139,7 +146,9 @@ double manipulability(const RobotModel& model, const RobotData& data, const Eige
       break;
     }
   }
-  if (s.penalize_joint_limits) w *= jointLimitPenalty(model, q, s.joint_limit_k);
+  if (s.penalize_joint_limits) {
+    w *= jointLimitPenalty(model, q, s.joint_limit_k, s.continuous_free);
+  }
   return w;
 }
 

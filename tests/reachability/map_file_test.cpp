@@ -156,6 +156,47 @@ TEST(MapHash, ChangesWithEverythingTheMapDependsOn) {
   other.seed = 99;
   other.threads = 1;
   EXPECT_EQ(h, mapHash(*base, other));
+  // Leaving continuous joints out of the penalty changes nothing on a robot without one: the
+  // same key (the same cached file).
+  other = s;
+  other.manipulability.continuous_free = true;
+  EXPECT_EQ(h, mapHash(*base, other));
+}
+
+// A robot with a continuous planning joint: the map with continuous joints left out of the
+// joint-limit penalty (algorithm.continuous_joints: wrap) has a key and qualities of its own, the
+// same reached voxels, and its file keeps the setting; without the penalty the setting is moot.
+TEST(MapHash, ContinuousJointsLeftOutOfThePenaltyAreAMapOfTheirOwn) {
+  robot::RobotDescription d = testing::planar2R(0.6, 0.4);
+  d.joints[0].type = robot::JointType::kContinuous;
+  const auto cm = testing::collisionOf(d);
+  BuildSettings s = testing::quickSettings(20000);
+  BuildSettings free = s;
+  free.manipulability.continuous_free = true;
+  EXPECT_NE(mapHash(*cm, s), mapHash(*cm, free));
+  BuildSettings off = s;
+  off.manipulability.penalize_joint_limits = false;
+  BuildSettings off_free = off;
+  off_free.manipulability.continuous_free = true;
+  EXPECT_EQ(mapHash(*cm, off), mapHash(*cm, off_free));
+
+  const ReachabilityMap bounded = buildMap(*cm, s);
+  const ReachabilityMap wrapped = buildMap(*cm, free);
+  ASSERT_EQ(bounded.positionCodes().size(), wrapped.positionCodes().size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < bounded.positionCodes().size(); ++i) {
+    EXPECT_EQ(bounded.positionCodes()[i] > 0, wrapped.positionCodes()[i] > 0) << i;
+    differ += bounded.positionCodes()[i] != wrapped.positionCodes()[i] ? 1 : 0;
+  }
+  EXPECT_GT(differ, 0U);
+  testing::TempDir dir;
+  const auto path = dir.path() / "free.pcrm";
+  saveMap(path, wrapped);
+  const ReachabilityMap back = loadMap(path, mapHash(*cm, free));
+  EXPECT_TRUE(back.metadata().manipulability.continuous_free);
+  EXPECT_TRUE(back.metadata().manipulability.penalize_joint_limits);
+  EXPECT_EQ(serializeMap(back), serializeMap(wrapped));
+  EXPECT_THROW(loadMap(path, mapHash(*cm, s)), ParseError);
 }
 
 TEST(MapHash, LoadRejectsAMapOfAnotherRobot) {

@@ -116,6 +116,36 @@ TEST(Kinematics, JointLimitPenaltyVanishesAtLimitsAndApproachesOneInside) {
   EXPECT_NEAR(jointLimitPenalty(model, q, 50.0), 1.0 - std::exp(-50.0 / 16.0), 1e-12);
 }
 
+// A continuous joint has no stops: with continuous_free (algorithm.continuous_joints: wrap) it is
+// left out of the penalty at any angle; without, its one period [-pi, pi] counts as its limits
+// (Simox, mode paper's maps).
+TEST(Kinematics, JointLimitPenaltyLeavesContinuousJointsOutWhenTheyWrap) {
+  RobotDescription d = planar2R(1.0, 0.5, 1.0);
+  d.joints[0].type = JointType::kContinuous;
+  const RobotModel model(d);
+  const double pi = 3.141592653589793;
+  Eigen::VectorXd q(2);
+  q << pi, 0.0;
+  EXPECT_NEAR(jointLimitPenalty(model, q, 50.0), 0.0, 1e-12);
+  // prod = 1 * 1 / 4 (the revolute joint j2 alone) -> 1 - exp(-50/4), at any angle of j1.
+  for (const double a : {pi, -pi, 0.0, 3.0, -2.9}) {
+    q[0] = a;
+    EXPECT_NEAR(jointLimitPenalty(model, q, 50.0, true), 1.0 - std::exp(-50.0 / 4.0), 1e-12);
+  }
+  q << 0.0, 0.0;
+  // Bounded: j1 on [-pi, pi] contributes (pi * pi) / (2 pi)^2 = 1/4.
+  EXPECT_NEAR(jointLimitPenalty(model, q, 50.0), 1.0 - std::exp(-50.0 / 16.0), 1e-12);
+  RobotData data(model);
+  toolJacobian(model, data, q);
+  ManipulabilitySettings s;
+  s.continuous_free = true;
+  q << pi, 0.3;
+  toolJacobian(model, data, q);
+  EXPECT_GT(manipulability(model, data, q, s), 0.0);
+  s.continuous_free = false;
+  EXPECT_NEAR(manipulability(model, data, q, s), 0.0, 1e-12);
+}
+
 TEST(Kinematics, CenterOfMassIsMassWeighted) {
   auto d = planar2R(1.0, 0.5);
   d.links[0].inertial.mass = 2.0;  // at origin

@@ -80,6 +80,9 @@ struct PreparedWorld {
   std::uint64_t environment_hash = 0;
   coverage::TaskSettings task;  ///< the clearances the collision model is padded for
   MapConfig map_config;         ///< the reachability settings the map was asked with
+  /// The map was asked with continuous joints left out of its joint-limit penalty
+  /// (algorithm.continuous_joints: wrap; robot::ManipulabilitySettings::continuous_free).
+  bool map_continuous_free = false;
   MapOrigin map_origin = MapOrigin::kBuilt;
   std::string map_file;      ///< the map's file ("" for a map given as an object)
   double map_seconds = 0.0;  ///< loading or building the map (s)
@@ -118,10 +121,12 @@ PreparedWorld prepareWorld(std::shared_ptr<const robot::RobotModel> robot,
                            const coverage::TaskSettings& task);
 
 /// Sets @p world's map: @p problem's map or map file (checked, checkMap), else the map cache's
-/// map for @p map (loaded or built and stored).
+/// map for @p map (loaded or built and stored). @p continuous_free (prepare: algorithm.
+/// continuous_joints wrap): a built map leaves continuous joints out of its joint-limit penalty
+/// (a map of its own in the cache when the robot has continuous planning joints).
 /// @throws ParseError naming the map file for a map that does not match (checkMap)
 void attachMap(PreparedWorld& world, const Problem& problem, const MapConfig& map,
-               const StatusCallback& status = {});
+               const StatusCallback& status = {}, bool continuous_free = false);
 
 /// A map given by the user must have been built for @p collision's robot, with its
 /// allowed-collision pairs and this map version, and with every reachability.* setting of

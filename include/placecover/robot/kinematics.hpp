@@ -41,6 +41,10 @@ struct ManipulabilitySettings {
   double rotation_weight = 0.15;  ///< scale of the angular rows for kFull (m per rad)
   bool penalize_joint_limits = true;
   double joint_limit_k = 50.0;  ///< steepness of the joint-limit penalty
+  /// Continuous planning joints have no stops and are left out of the penalty (the maps of
+  /// `algorithm.continuous_joints: wrap`); false: their one period [-pi, pi] counts as limits, as
+  /// for a revolute joint (Simox; the maps of `bounded`, mode paper).
+  bool continuous_free = false;
 };
 
 /// Yoshikawa manipulability of data.J (call toolJacobian first): the product of the singular
@@ -50,8 +54,10 @@ struct ManipulabilitySettings {
 double manipulability(const RobotModel& model, const RobotData& data, const Eigen::VectorXd& q,
                       const ManipulabilitySettings& settings = {});
 
-/// The joint-limit penalty factor alone, in [0, 1] (1 far from limits, 0 at a limit).
-double jointLimitPenalty(const RobotModel& model, const Eigen::VectorXd& q, double k);
+/// The joint-limit penalty factor alone, in [0, 1] (1 far from limits, 0 at a limit); with
+/// @p continuous_free the continuous planning joints count as far from limits at any angle.
+double jointLimitPenalty(const RobotModel& model, const Eigen::VectorXd& q, double k,
+                         bool continuous_free = false);
 
 /// Centre of mass of the whole robot plus payload in the base frame (call forwardKinematics
 /// first). Returns the origin for a massless robot.
