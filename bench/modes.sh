@@ -7,11 +7,14 @@
 # at least what mode paper covers with no more placements. Run one at a time on a shared machine.
 #
 #   bench/modes.sh [--seeds 1,2] [--scenarios fetch_table,tiago_hood] [--out DIR]
-#                  [--placecover PATH] [--clearance X] [--threads N]
+#                  [--placecover PATH] [--clearance X] [--threads N] [--check [--checker PATH]]
 #
 # --clearance X plans copies of the scenarios with task.clearance: X (in OUT/scenarios/, relative
-# paths made absolute); both modes then use that clearance. Exit status: 0 when every plan ran
-# (whatever the table says), 1 when a plan failed (named on stderr), 2 on bad usage.
+# paths made absolute); both modes then use that clearance. --check (issue 23): every plan is
+# also exported (`placecover export --format csv --dt 0.001`) and checked independently by
+# build/bench/planner/trajectory_check (docs/export.md), one Markdown row each, also in
+# OUT/timing_check.md. Exit status: 0 when every plan ran and every check held (whatever the
+# table says), 1 when a plan or a check failed (named on stderr), 2 on bad usage.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 seeds=1
@@ -20,9 +23,11 @@ out="$src/out/modes"
 placecover="$src/build/placecover"
 clearance=""
 threads=0
+check=""
+checker="$src/build/bench/planner/trajectory_check"
 
 usage() {
-  sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' >&2
+  sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//' >&2
   exit 2
 }
 while [ $# -gt 0 ]; do
@@ -33,11 +38,14 @@ while [ $# -gt 0 ]; do
     --placecover) placecover=${2:?}; shift 2 ;;
     --clearance) clearance=${2:?}; shift 2 ;;
     --threads) threads=${2:?}; shift 2 ;;
+    --check) check=1; shift ;;
+    --checker) checker=${2:?}; shift 2 ;;
     -h | --help) usage ;;
     *) echo "modes.sh: unknown argument '$1'" >&2; usage ;;
   esac
 done
 [ -x "$placecover" ] || { echo "modes.sh: no placecover binary at $placecover" >&2; exit 2; }
+[ -z "$check" ] || [ -x "$checker" ] || { echo "modes.sh: no trajectory_check at $checker" >&2; exit 2; }
 if [ -z "$scenarios" ]; then
   names=("$src"/scenarios/*/scenario.yaml)
   names=("${names[@]%/scenario.yaml}")
@@ -155,6 +163,28 @@ for name in scenarios:
                 cells += ['', '']
             print('| ' + ' | '.join(cells) + ' |')
 EOF
+
+if [ -n "$check" ]; then
+  header=--header
+  : >"$out/timing_check.md"
+  for name in "${scenario_list[@]}"; do
+    file=$(scenario_file "$name") || continue
+    for seed in "${seed_list[@]}"; do
+      for mode in paper best; do
+        dir="$out/$name/$mode-seed$seed"
+        [ -f "$dir/solution.json" ] || continue
+        csv="$dir/export_1ms.csv"
+        if ! "$placecover" export "$dir/solution.json" --format csv --dt 0.001 --out "$csv" ||
+          ! "$checker" "$file" "$dir/solution.json" "$csv" $header 2>"$dir.check.log" |
+          tee -a "$out/timing_check.md"; then
+          failed+=("check $name seed $seed mode $mode (log: $dir.check.log)")
+        fi
+        header=""
+        rm -f "$csv"
+      done
+    done
+  done
+fi
 
 if [ ${#failed[@]} -gt 0 ]; then
   printf 'modes.sh: failed: %s\n' "${failed[@]}" >&2

@@ -20,3 +20,10 @@ target_link_libraries(bench_timing PRIVATE placecover::motion nlohmann_json::nlo
 add_executable(bench_mission mission_compare.cpp)
 target_link_libraries(bench_mission PRIVATE placecover::io_plan placecover::mission
                                             nlohmann_json::nlohmann_json placecover_warnings)
+
+# Independent check of exported trajectories (issue 23 targets; a plain executable:
+# trajectory_check SCENARIO.yaml DIR/solution.json EXPORT.csv, the CSV of `placecover export
+# --dt 0.001`). ctest cli.trajectory_check runs it on small copies of the bundled scenarios.
+add_executable(trajectory_check trajectory_check.cpp)
+target_link_libraries(trajectory_check PRIVATE placecover::io_plan TBB::tbb
+                                               nlohmann_json::nlohmann_json placecover_warnings)

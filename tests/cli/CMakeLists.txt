@@ -17,3 +17,10 @@ set_tests_properties(cli.export PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli.tiago_hood COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tiago_hood_test.sh
                                      $<TARGET_FILE:placecover> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.tiago_hood PROPERTIES SKIP_RETURN_CODE 77)
+# Issue 23's independent check of the exported trajectories (1 ms samples, own differences, state
+# validator) on small copies of the bundled scenarios in both modes (bench/planner/trajectory_check).
+if(PLACECOVER_BUILD_BENCH)
+  add_test(NAME cli.trajectory_check
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trajectory_check_test.sh
+                   $<TARGET_FILE:placecover> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:trajectory_check>)
+endif()

@@ -9,7 +9,6 @@
 # shellcheck source-path=SCRIPTDIR source=common.sh
 . "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 here=$(dirname "${BASH_SOURCE[0]}")
-models=${PLACECOVER_MODELS_DIR:-$src/../shared/models}
 
 # expect CODE TEXT -- CMD...: CMD exits CODE and its stderr (one line) contains TEXT.
 expect() {
@@ -29,34 +28,6 @@ check() {
   local what=$1
   shift 2
   if "$@"; then pass; else fail "$what"; fi
-}
-
-# small SCENARIO: a copy with few target points and placements and a coarse map, paths absolute.
-small() {
-  python3 - "$src/scenarios/$1/scenario.yaml" "$tmp/$1.yaml" <<'PY'
-import os, sys, yaml
-src, dst = sys.argv[1:]
-base = os.path.dirname(os.path.abspath(src))
-s = yaml.safe_load(open(src))
-def fix(o):
-    if isinstance(o, dict):
-        for k, v in o.items():
-            if k in ("mesh", "robot") and isinstance(v, str) and not os.path.isabs(v):
-                o[k] = os.path.join(base, v)
-            else:
-                fix(v)
-    elif isinstance(o, list):
-        for v in o:
-            fix(v)
-fix(s)
-a = s.setdefault("algorithm", {})
-a["target_points"] = 12
-a["max_placements"] = 2
-r = s.setdefault("reachability", {})
-r["samples"] = 20000
-r["resolution"] = max(r.get("resolution", 0.1), 0.1)
-yaml.safe_dump(s, open(dst, "w"))
-PY
 }
 
 # Bad input that needs no timed solution: exit 2, one line naming the file or option.
@@ -79,11 +50,7 @@ expect 2 "$tmp/nolimits.yaml: planning joint 'hip_yaw' has no acceleration limit
   "$bin" plan "$tmp/nolimits_scenario.yaml" --out "$tmp/nolimits_out"
 check "a plan that fails on limits writes nothing" -- test ! -e "$tmp/nolimits_out/solution.json"
 
-for scenario in small_humanoid humanoid_conveyor manlift_facade fetch_table tiago_hood; do
-  case $scenario in
-    fetch_table) [ -f "$models/fetch/fetch.urdf" ] || continue ;;
-    tiago_hood) [ -f "$models/tiago/tiago_no_hand.urdf" ] || continue ;;
-  esac
+for scenario in $(bundled); do
   small "$scenario"
   out="$tmp/plan_$scenario"
   if ! "$bin" plan "$tmp/$scenario.yaml" --out "$out" >"$tmp/plan.log" 2>&1; then
