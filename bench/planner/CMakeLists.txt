@@ -25,3 +25,9 @@ target_link_libraries(bench_mission PRIVATE placecover::io_plan placecover::miss
 # bench_mission_objective SCENARIO.yaml [SEED]).
 add_executable(bench_mission_objective mission_objective.cpp)
 target_link_libraries(bench_mission_objective PRIVATE placecover::io_plan placecover_warnings)
+# Independent check of exported trajectories (issue 23 targets; a plain executable:
+# trajectory_check SCENARIO.yaml DIR/solution.json EXPORT.csv, the CSV of `placecover export
+# --dt 0.001`). ctest cli.trajectory_check runs it on small copies of the bundled scenarios.
+add_executable(trajectory_check trajectory_check.cpp)
+target_link_libraries(trajectory_check PRIVATE placecover::io_plan TBB::tbb
+                                               nlohmann_json::nlohmann_json placecover_warnings)

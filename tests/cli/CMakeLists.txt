@@ -22,3 +22,10 @@ set_tests_properties(cli.tiago_hood PROPERTIES SKIP_RETURN_CODE 77)
 # The independent check of the mission legs that export_test.sh runs on every small plan.
 add_executable(leg_check leg_check.cpp)
 target_link_libraries(leg_check PRIVATE placecover::io_plan placecover_warnings)
+# Issue 23's independent check of the exported trajectories (1 ms samples, own differences, state
+# validator) on small copies of the bundled scenarios in both modes (bench/planner/trajectory_check).
+if(PLACECOVER_BUILD_BENCH)
+  add_test(NAME cli.trajectory_check
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/trajectory_check_test.sh
+                   $<TARGET_FILE:placecover> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:trajectory_check>)
+endif()
