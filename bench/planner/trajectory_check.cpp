@@ -64,30 +64,42 @@ struct Samples {
   std::vector<Eigen::VectorXd> q, qd;
 };
 
-// Reads the CSV: header partial,t,<n positions>,<n velocities>,<n accelerations>.
+// Reads the CSV: header partial,t,<n positions>,<n velocities>,<n accelerations>, and with a
+// mission four more columns leg,base_x,base_y,base_yaw (docs/export.md); a base leg's rows (an
+// empty `partial`) are skipped: this checks the arm's trajectories.
 std::map<int, Samples> readCsv(const std::string& file, std::size_t n) {
   std::ifstream in(file);
   if (!in) badInput("cannot read " + file);
   std::string line;
   std::getline(in, line);
   if (line.rfind("partial,t,", 0) != 0) badInput(file + ": no CSV header partial,t,...");
+  const bool mission = line.find(",leg,base_x,base_y,base_yaw") != std::string::npos;
+  const std::size_t columns = 2 + 3 * n + (mission ? 4 : 0);
   std::map<int, Samples> out;
+  std::vector<std::string> fields;
   std::vector<double> row;
   std::size_t line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
-    row.clear();
-    const char* p = line.c_str();
-    while (*p != '\0') {
-      char* end = nullptr;
-      row.push_back(std::strtod(p, &end));
-      if (end == p) badInput(file + ":" + std::to_string(line_no) + ": not a number");
-      p = end;
-      if (*p == ',') ++p;
+    fields.clear();
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = line.find(',', start);
+      fields.push_back(line.substr(start, comma == std::string::npos ? comma : comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
     }
-    if (row.size() != 2 + 3 * n) {
-      badInput(file + ":" + std::to_string(line_no) + ": expected " + std::to_string(2 + 3 * n) +
-               " values, got " + std::to_string(row.size()));
+    const std::string where = file + ":" + std::to_string(line_no);
+    if (fields.size() != columns) {
+      badInput(where + ": expected " + std::to_string(columns) + " values, got " +
+               std::to_string(fields.size()));
+    }
+    if (mission && fields[0].empty()) continue;  // a base leg's sample
+    row.clear();
+    for (std::size_t k = 0; k < 2 + 3 * n; ++k) {
+      char* end = nullptr;
+      row.push_back(std::strtod(fields[k].c_str(), &end));
+      if (fields[k].empty() || *end != '\0') badInput(where + ": not a number");
     }
     Samples& s = out[static_cast<int>(row[0])];
     s.t.push_back(row[1]);
