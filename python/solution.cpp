@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -194,6 +195,14 @@ void bindSolution(py::module_& m) {
           "the timed trajectory (pc.Timing; None when not timed)")
       .def_property_readonly("execution_time_s",
                              [](const PartialRef& p) { return p.get().timing.duration_s; })
+      .def_property_readonly(
+          "swept_coverage",
+          [](const PartialRef& p) -> std::optional<double> {
+            if (!(p.get().swept.total_area_m2 > 0.0)) return std::nullopt;
+            return p.get().swept.fraction();
+          },
+          "fraction of the target area this placement's footprints reach (None without a target "
+          "surface)")
       .def("__repr__", [](const PartialRef& p) {
         return "<placecover.PartialSolution " + std::to_string(p.index) + ": " +
                std::to_string(p.get().plan.covered.size()) + " points, " +
@@ -230,6 +239,32 @@ void bindSolution(py::module_& m) {
       .def_property_readonly(
           "execution_time_s", [](const Data& d) { return d->sol.executionTime(); },
           "duration of all timed trajectories (s)")
+      .def_property_readonly(
+          "swept_coverage",
+          [](const Data& d) -> std::optional<double> {
+            if (!(d->sol.swept.total_area_m2 > 0.0)) return std::nullopt;
+            return d->sol.swept.fraction();
+          },
+          "fraction of the target area the footprints reach (metrics.swept_coverage; None without "
+          "a target surface)")
+      .def_property_readonly(
+          "coverage_map",
+          [](const Data& d) -> py::object {
+            const auto& cells = d->prepared().surface_cells;
+            if (!cells || !(d->sol.swept.total_area_m2 > 0.0)) return py::none();
+            py::array_t<double> centres = fromPoints(cells->centre);
+            py::array_t<double> area = doubleArray(cells->area);
+            py::array_t<int> hits(static_cast<py::ssize_t>(d->sol.swept.hits.size()));
+            std::copy(d->sol.swept.hits.begin(), d->sol.swept.hits.end(), hits.mutable_data());
+            return py::dict("centres"_a = centres, "area_m2"_a = area, "hits"_a = hits,
+                            "subdivisions"_a = intArray(cells->subdivisions),
+                            "width_m"_a = d->sol.swept_width_m,
+                            "overlap"_a = d->sol.swept.overlap(),
+                            "uncovered_area_m2"_a = d->sol.swept.uncoveredArea());
+          },
+          "solution.json's coverage_map with the cells: {'centres' (n x 3, world), 'area_m2', "
+          "'hits', 'subdivisions', 'width_m', 'overlap', 'uncovered_area_m2'}; None without a "
+          "target surface")
       .def_property_readonly(
           "config", [](const Data& d) { return configToDict(d->config); },
           "every resolved setting of the run")

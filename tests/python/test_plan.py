@@ -185,3 +185,19 @@ def test_mission_orders_the_placements(small_solution):
     for leg in mission["legs"]:
         assert leg["path"][0][:2] == pytest.approx(
             [doc["partial_solutions"][leg["from"]]["base_pose"][k] for k in ("x", "y")])
+
+
+def test_swept_coverage_of_a_scenario_plan(small_solution):
+    doc = small_solution.to_dict()
+    assert small_solution.swept_coverage == pytest.approx(doc["metrics"]["swept_coverage"])
+    assert 0 < small_solution.swept_coverage <= 1
+    cmap = small_solution.coverage_map
+    n = int(np.sum(np.asarray(cmap["subdivisions"]) ** 2))
+    assert cmap["centres"].shape == (n, 3) and cmap["hits"].shape == (n,)
+    assert list(cmap["hits"]) == doc["coverage_map"]["hits"]
+    # The covered fraction from the cells' areas and hits is the metric.
+    covered = cmap["area_m2"][cmap["hits"] > 0].sum() / cmap["area_m2"].sum()
+    assert covered == pytest.approx(small_solution.swept_coverage, rel=1e-9)
+    parts = [p.swept_coverage for p in small_solution.partial_solutions]
+    assert all(0 <= f <= small_solution.swept_coverage + 1e-12 for f in parts)
+    assert sum(parts) >= small_solution.swept_coverage - 1e-12
