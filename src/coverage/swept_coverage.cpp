@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "placecover/core/error.hpp"
 #include "placecover/core/format.hpp"
@@ -116,6 +118,17 @@ SweptCoverage sweptCoverage(const SurfaceCells& cells, const std::vector<Footpri
       }
     }
   }
+  return coverageOfHits(cells, std::move(out.hits));
+}
+
+SweptCoverage coverageOfHits(const SurfaceCells& cells, std::vector<std::uint16_t> hits) {
+  if (hits.size() != cells.size()) {
+    throw InvalidArgument("coverageOfHits: expected " + std::to_string(cells.size()) +
+                          " hit counts, got " + std::to_string(hits.size()));
+  }
+  SweptCoverage out;
+  out.total_area_m2 = cells.total_area;
+  out.hits = std::move(hits);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (out.hits[i] >= 1) out.covered_area_m2 += cells.area[i];
     if (out.hits[i] >= 2) out.overlap_area_m2 += cells.area[i];

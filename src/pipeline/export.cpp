@@ -10,21 +10,27 @@
 
 namespace placecover::pipeline {
 
-namespace {}  // namespace
-
-SampledTrajectory sampleStoredTrajectory(const StoredTrajectory& stored, double dt) {
+namespace {
+// The step's range and the sample count of @p what lasting @p duration s (docs/limits.md): the
+// one check of the arm trajectories and the base legs.
+void checkSampling(const std::string& what, double duration, double dt) {
   if (!(dt >= limits::kMinExportStep && dt <= limits::kMaxExportStep)) {
     throw InvalidArgument("the sampling step must be in [" +
                           formatNumber(limits::kMinExportStep, 10) + ", " +
                           formatNumber(limits::kMaxExportStep, 10) + "] s (docs/limits.md), got " +
                           formatNumber(dt, 10));
   }
-  if (stored.duration_s / dt + 2.0 > limits::kMaxExportSamples) {
-    throw InvalidArgument("a trajectory of " + formatNumber(stored.duration_s, 10) +
-                          " s sampled every " + formatNumber(dt, 10) + " s has more than " +
+  if (duration / dt + 2.0 > limits::kMaxExportSamples) {
+    throw InvalidArgument(what + " of " + formatNumber(duration, 10) + " s sampled every " +
+                          formatNumber(dt, 10) + " s has more than " +
                           formatNumber(limits::kMaxExportSamples, 10) +
                           " samples (docs/limits.md): use a larger step");
   }
+}
+}  // namespace
+
+SampledTrajectory sampleStoredTrajectory(const StoredTrajectory& stored, double dt) {
+  checkSampling("a trajectory", stored.duration_s, dt);
   motion::TrajectoryTiming timing;
   timing.method = stored.method;
   timing.duration_s = stored.duration_s;
@@ -89,22 +95,10 @@ namespace {
 std::string endName(int partial) {
   return partial < 0 ? std::string("start") : "partial " + std::to_string(partial);
 }
-
-// The step's range and the sample count of a leg (the limits of sampleStoredTrajectory).
-void checkLegStep(double duration, double dt) {
-  const bool in_range = dt >= limits::kMinExportStep && dt <= limits::kMaxExportStep;
-  if (!in_range || duration / dt + 2.0 > limits::kMaxExportSamples) {
-    throw InvalidArgument(
-        "a leg of " + formatNumber(duration, 10) + " s cannot be sampled every " +
-        formatNumber(dt, 10) + " s (step in [" + formatNumber(limits::kMinExportStep, 10) + ", " +
-        formatNumber(limits::kMaxExportStep, 10) + "] s, at most " +
-        formatNumber(limits::kMaxExportSamples, 10) + " samples; docs/limits.md)");
-  }
-}
 }  // namespace
 
 SampledLeg sampleStoredLeg(const StoredLeg& leg, double dt) {
-  checkLegStep(leg.time_s, dt);
+  checkSampling("a leg", leg.time_s, dt);
   SampledLeg out;
   out.index = leg.index;
   out.from = leg.from;
@@ -116,11 +110,15 @@ SampledLeg sampleStoredLeg(const StoredLeg& leg, double dt) {
   if (leg.path.empty() || times.size() != leg.path.size()) {
     throw InvalidArgument("a leg needs one path time per path pose");
   }
-  const auto stored = [&](std::size_t i) {
+  // The base pose at (x, y, yaw) on the leg's height.
+  const auto planar = [&](double x, double y, double yaw) {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.linear() = Eigen::AngleAxisd(leg.path[i].z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    X.translation() = Eigen::Vector3d(leg.path[i].x(), leg.path[i].y(), leg.z);
+    X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    X.translation() = Eigen::Vector3d(x, y, leg.z);
     return X;
+  };
+  const auto stored = [&](std::size_t i) {
+    return planar(leg.path[i].x(), leg.path[i].y(), leg.path[i].z());
   };
   const auto poseAt = [&](double t) {
     if (leg.path.size() == 1) return stored(0);
@@ -134,12 +132,8 @@ SampledLeg sampleStoredLeg(const StoredLeg& leg, double dt) {
     const double f = span > 0.0 ? std::clamp((t - times[i]) / span, 0.0, 1.0) : 1.0;
     const Eigen::Vector3d& a = leg.path[i];
     const Eigen::Vector3d& b = leg.path[j];
-    const double yaw = a.z() + f * std::remainder(b.z() - a.z(), 2.0 * M_PI);
-    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-    X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    X.translation() =
-        Eigen::Vector3d(a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y()), leg.z);
-    return X;
+    return planar(a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y()),
+                  a.z() + f * std::remainder(b.z() - a.z(), 2.0 * M_PI));
   };
   const auto ns = [](double t) { return std::llround(t * 1e9); };
   const double end = leg.time_s;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "placecover/core/error.hpp"
 #include "placecover/core/format.hpp"
@@ -52,15 +53,19 @@ void sweptCoverageOf(placement::Solution& solution, const PreparedProblem& p) {
   coverage::FootprintSettings fs;
   fs.width = p.footprint_width;
   fs.max_normal_offset = 0.5 * p.footprint_width;
-  std::vector<coverage::FootprintPass> all;
+  // Every guard is a pass of its own, so the total's hits are the partials' hits added up.
+  std::vector<std::uint16_t> hits(p.surface_cells->size(), 0);
   for (auto& part : solution.partials) {
     std::vector<coverage::FootprintPass> stamps;
     for (const auto& g : part.plan.guards) stamps.push_back({g.p_W});
     part.swept = coverage::sweptCoverage(*p.surface_cells, stamps, fs);
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+      hits[i] = static_cast<std::uint16_t>(
+          std::min<int>(std::numeric_limits<std::uint16_t>::max(), hits[i] + part.swept.hits[i]));
+    }
     part.swept.hits.clear();
-    all.insert(all.end(), stamps.begin(), stamps.end());
   }
-  solution.swept = coverage::sweptCoverage(*p.surface_cells, all, fs);
+  solution.swept = coverage::coverageOfHits(*p.surface_cells, std::move(hits));
   solution.swept_width_m = p.footprint_width;
   solution.swept_s = watch.seconds();
 }

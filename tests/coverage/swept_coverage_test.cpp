@@ -101,6 +101,26 @@ TEST(SweptCoverage, StampsAreDiscsAndOverlapCountsTwoStamps) {
   EXPECT_NEAR(s.overlap_area_m2, lens, 0.02 * lens);
 }
 
+TEST(SweptCoverage, HitsOfDisjointPassSetsAddUpToTheWhole) {
+  const auto cells = surfaceCells(rectangle(1.0, 1.0), 0.01);
+  FootprintSettings fs;
+  fs.width = 0.3;
+  const std::vector<FootprintPass> a = {{{0.4, 0.5, 0.0}}, {{0.5, 0.5, 0.0}}};
+  const std::vector<FootprintPass> b = {{{0.6, 0.5, 0.0}}};
+  const auto sa = sweptCoverage(cells, a, fs);
+  const auto sb = sweptCoverage(cells, b, fs);
+  std::vector<std::uint16_t> sum(cells.size());
+  for (std::size_t i = 0; i < sum.size(); ++i) {
+    sum[i] = static_cast<std::uint16_t>(sa.hits[i] + sb.hits[i]);
+  }
+  const auto whole = sweptCoverage(cells, {a[0], a[1], b[0]}, fs);
+  const auto added = coverageOfHits(cells, sum);
+  EXPECT_EQ(added.hits, whole.hits);
+  EXPECT_DOUBLE_EQ(added.covered_area_m2, whole.covered_area_m2);
+  EXPECT_DOUBLE_EQ(added.overlap_area_m2, whole.overlap_area_m2);
+  EXPECT_THROW(coverageOfHits(cells, {}), InvalidArgument);
+}
+
 TEST(SweptCoverage, FocusFarOffThePlaneReachesNothing) {
   const auto cells = surfaceCells(rectangle(1.0, 1.0), 0.02);
   FootprintSettings fs;

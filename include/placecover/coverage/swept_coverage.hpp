@@ -74,4 +74,9 @@ struct SweptCoverage {
 SweptCoverage sweptCoverage(const SurfaceCells& cells, const std::vector<FootprintPass>& passes,
                             const FootprintSettings& settings);
 
+/// The covered and overlap areas of @p cells for the per-cell pass counts @p hits (one per cell;
+/// e.g. the sum of the hits of several sweptCoverage calls over disjoint sets of passes).
+/// @throws InvalidArgument when @p hits has not one entry per cell
+SweptCoverage coverageOfHits(const SurfaceCells& cells, std::vector<std::uint16_t> hits);
+
 }  // namespace placecover::coverage
