@@ -188,6 +188,48 @@ json metricsJson(const JsonReader& m) {
   return out;
 }
 
+// The solution's swept-coverage map (docs/solution-format.md "Swept coverage") for the report:
+// null when the solution has none. Its cells must fit the scenario's target surfaces (the cell
+// grid of every triangle is rebuilt from them in the viewer), else the solution belongs to another
+// scenario.
+json coverageMapJson(const JsonReader& doc, const Scenario& sc) {
+  if (!doc.has("coverage_map")) return nullptr;
+  const JsonReader c = doc["coverage_map"];
+  const JsonReader subs = c["subdivisions"];
+  std::size_t triangles = 0;
+  for (const auto& t : sc.targets) triangles += t.mesh.size();
+  if (subs.size() != triangles) {
+    subs.fail("expected one entry per target-surface triangle (" + std::to_string(triangles) +
+              "), got " + std::to_string(subs.size()));
+  }
+  std::vector<std::int64_t> n(subs.size());
+  std::size_t cells = 0;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    n[i] = subs.at(i).integer();
+    if (n[i] < 1 || n[i] > 4096) subs.at(i).fail("expected an integer in [1, 4096]");
+    cells += static_cast<std::size_t>(n[i] * n[i]);
+  }
+  const JsonReader h = c["hits"];
+  if (h.size() != cells) {
+    h.fail("expected one entry per cell (" + std::to_string(cells) + "), got " +
+           std::to_string(h.size()));
+  }
+  std::vector<std::int64_t> hits(cells);
+  for (std::size_t i = 0; i < cells; ++i) {
+    hits[i] = h.at(i).integer();
+    if (hits[i] < 0) h.at(i).fail("expected a count >= 0");
+  }
+  const JsonReader m = doc["metrics"];
+  json out = {{"footprint", c["footprint"].string()},
+              {"width_m", c["width_m"].number()},
+              {"subdivisions", n},
+              {"hits", hits}};
+  for (const char* key : {"swept_coverage", "overlap", "uncovered_area_m2", "target_area_m2"}) {
+    out[key] = m.has(key) ? json(m[key].number()) : json(nullptr);
+  }
+  return out;
+}
+
 json targetsJson(const JsonReader& pts, std::vector<int>& cover) {
   json p = json::array(), n = json::array();
   for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -454,6 +496,7 @@ json solutionReportData(const json& solution, const fs::path& file, const Report
   for (const auto& t : sc.targets) surfaces.push_back(report_detail::meshData(t.name, t.mesh));
   data["environment"] = env;
   data["target_surfaces"] = surfaces;
+  data["coverage_map"] = coverageMapJson(doc, sc);
   std::vector<int> cover;
   data["targets"] = targetsJson(doc["target_points"], cover);
   data["candidates"] = candidatesJson(doc["candidate_poses"]);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <set>
 
+#include "placecover/core/error.hpp"
 #include "placecover/coverage/coverage_types.hpp"
 #include "placecover/io/report.hpp"
 #include "placecover/io/scenario.hpp"
@@ -62,8 +63,8 @@ TEST_F(ReportData, TopLevelKeysFormatAndVersion) {
   for (const auto& [k, v] : data().items()) keys.insert(k);
   EXPECT_EQ(keys, (std::set<std::string>{"format", "version", "kind", "source", "scenario", "task",
                                          "metrics", "joint_names", "robot", "environment",
-                                         "target_surfaces", "targets", "candidates", "placements",
-                                         "charts", "evaluation", "mission"}));
+                                         "target_surfaces", "coverage_map", "targets", "candidates",
+                                         "placements", "charts", "evaluation", "mission"}));
   EXPECT_EQ(data()["format"], "placecover-report");
   EXPECT_EQ(data()["version"], 1);
   EXPECT_EQ(data()["kind"], "solution");
@@ -254,6 +255,51 @@ TEST_F(ReportData, MissionCarriesTheLegsAndTheTimes) {
     EXPECT_EQ(m[key], sm[key]) << key;
   }
   EXPECT_EQ(m["base_to_root"]["position"].size(), 3U);
+}
+
+TEST_F(ReportData, CoverageMapFitsTheTargetSurfacesAndCarriesTheSweptFigures) {
+  const json& c = data()["coverage_map"];
+  const json& sc = solution()["coverage_map"];
+  ASSERT_TRUE(c.is_object());
+  std::size_t triangles = 0;
+  for (const auto& t : scenario_->targets) triangles += t.mesh.size();
+  ASSERT_EQ(c["subdivisions"].size(), triangles);
+  std::size_t cells = 0;
+  for (const auto& n : c["subdivisions"]) cells += n.get<std::size_t>() * n.get<std::size_t>();
+  EXPECT_EQ(c["hits"].size(), cells);
+  EXPECT_EQ(c["hits"], sc["hits"]);
+  EXPECT_EQ(c["footprint"], sc["footprint"]);
+  EXPECT_EQ(c["swept_coverage"], solution()["metrics"]["swept_coverage"]);
+  EXPECT_EQ(c["overlap"], solution()["metrics"]["overlap"]);
+}
+
+TEST_F(ReportData, ACoverageMapOfAnotherSurfaceIsAnErrorNamingTheKey) {
+  const auto message = [](const json& doc) -> std::string {
+    try {
+      io::solutionReportData(doc, "out/solution.json");
+    } catch (const ParseError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  json doc = solution();
+  doc["coverage_map"]["subdivisions"].push_back(1);
+  EXPECT_NE(message(doc).find("key 'coverage_map.subdivisions': expected one entry per"),
+            std::string::npos)
+      << message(doc);
+  doc = solution();
+  doc["coverage_map"]["hits"].erase(doc["coverage_map"]["hits"].begin());
+  EXPECT_NE(message(doc).find("key 'coverage_map.hits': expected one entry per cell"),
+            std::string::npos)
+      << message(doc);
+  doc = solution();
+  doc["coverage_map"]["hits"][0] = -1;
+  EXPECT_NE(message(doc).find("key 'coverage_map.hits[0]': expected a count >= 0"),
+            std::string::npos)
+      << message(doc);
+  doc = solution();
+  doc.erase("coverage_map");
+  EXPECT_TRUE(io::solutionReportData(doc, "out/solution.json")["coverage_map"].is_null());
 }
 
 TEST_F(ReportData, ChartSeriesOfASingleRun) {

@@ -151,6 +151,24 @@ function parseCharts(c) {
   };
 }
 
+function parseCoverageMap(c, surfaces) {
+  if (c === undefined || c === null) return null;
+  const subdivisions = numberArray(need(c, 'subdivisions', 'coverage_map'), 'coverage_map.subdivisions');
+  subdivisions.forEach((n, i) => {
+    if (!Number.isInteger(n) || n < 1) fail(`coverage_map.subdivisions[${i}]`, 'expected an integer >= 1');
+  });
+  const triangles = surfaces.reduce((s, m) => s + m.indices.length / 3, 0);
+  if (subdivisions.length !== triangles) fail('coverage_map.subdivisions', `expected ${triangles} entries (one per target-surface triangle)`);
+  const hits = numberArray(need(c, 'hits', 'coverage_map'), 'coverage_map.hits');
+  const cells = subdivisions.reduce((s, n) => s + n * n, 0);
+  if (hits.length !== cells) fail('coverage_map.hits', `expected ${cells} entries (one per cell)`);
+  const figure = (k) => (typeof c[k] === 'number' ? c[k] : null);
+  return {
+    footprint: String(need(c, 'footprint', 'coverage_map')), width: need(c, 'width_m', 'coverage_map'), subdivisions, hits,
+    swept: figure('swept_coverage'), overlap: figure('overlap'), uncoveredArea: figure('uncovered_area_m2'), area: figure('target_area_m2'),
+  };
+}
+
 function parseMission(m, placementCount) {
   if (m === undefined || m === null) return null;
   const order = numberArray(need(m, 'order', 'mission'), 'mission.order');
@@ -205,6 +223,7 @@ export function parseReportData(doc) {
   const dofs = need(robot, 'joint_names', 'robot').length;
   const placements = need(doc, 'placements');
   if (!Array.isArray(placements)) fail('placements', 'expected an array');
+  const targetSurfaces = need(doc, 'target_surfaces').map((m, i) => parseMesh(m, `target_surfaces[${i}]`));
   return {
     kind: need(doc, 'kind'),
     source: doc.source ?? '',
@@ -221,7 +240,8 @@ export function parseReportData(doc) {
       toolLink: need(robot, 'tool_link', 'robot'),
     },
     environment: need(doc, 'environment').map((m, i) => parseMesh(m, `environment[${i}]`)),
-    targetSurfaces: need(doc, 'target_surfaces').map((m, i) => parseMesh(m, `target_surfaces[${i}]`)),
+    targetSurfaces,
+    coverageMap: parseCoverageMap(doc.coverage_map, targetSurfaces),
     targets: parseTargets(need(doc, 'targets'), placements.length),
     candidates: parseCandidates(need(doc, 'candidates')),
     placements: placements.map((p, i) => parsePlacement(p, i, dofs)),

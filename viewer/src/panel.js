@@ -134,7 +134,9 @@ export function buildPanel(panel, data, viewer) {
     ['partial solutions', m.optimum_placements != null ? `${m.partial_solutions} (optimum ${m.optimum_placements})`
       : m.lower_bound != null ? `${m.partial_solutions} (bound ≥ ${m.lower_bound})` : m.partial_solutions], ['guards', m.guards],
     ['path length', `${f(m.path_length_m, 1)} m`], ['runtime', `${f(m.runtime_s.total, 2)} s`],
-    ['targets', `${m.covered_points} / ${m.target_points}`]].map(([k, v]) => el('div', {}, el('b', {}, String(v)), el('span', {}, k))));
+    ['targets', `${m.covered_points} / ${m.target_points}`],
+    ...(data.coverageMap && data.coverageMap.swept !== null ? [['swept area', `${f(100 * data.coverageMap.swept, 1)} %`],
+      ['overlap', `${f(100 * data.coverageMap.overlap, 1)} %`]] : [])].map(([k, v]) => el('div', {}, el('b', {}, String(v)), el('span', {}, k))));
   const speed = el('div', { class: 'charts speed' });
   let shown = null;
   viewer.onChange((v) => {
@@ -157,6 +159,8 @@ export function buildPanel(panel, data, viewer) {
     section('Joint speed of the selected partial solution', speed),
     el('p', { class: 'legend' }, 'Target points: colour of the partial solution that covers them, grey uncovered. ' +
       'Candidate poses: arrows, blue (few) to red (many initially reachable points). Guards: yellow boxes. ' +
-      'Tool-focus trajectories: magenta.' + (data.mission ? ' Base legs: teal lines on the floor, teal numbers the visiting order.' : '')));
+      'Tool-focus trajectories: magenta.' + (data.coverageMap ? ` Swept coverage map (footprint ${data.coverageMap.footprint}, ` +
+      `${f(100 * data.coverageMap.width, 0)} cm wide): cells on the target surfaces red where no footprint reaches, green once, blue twice or more.` : '') +
+      (data.mission ? ' Base legs: teal lines on the floor, teal numbers the visiting order.' : '')));
   viewer.emit();
 }

@@ -4,6 +4,7 @@ import { Line2 } from 'three/examples/jsm/lines/Line2.js';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineGeometry } from 'three/examples/jsm/lines/LineGeometry.js';
 import { BASE_PATH, GUARD, TRAJECTORY, reachColor, targetColors } from './colors.js';
+import { cellColors, cellCorners } from './coverage.js';
 
 /** THREE.Color (linear) of an sRGB triple, so that unlit colours appear as given. */
 export function srgb(rgb) {
@@ -39,6 +40,23 @@ function surfaceLayer(meshes) {
     side: THREE.DoubleSide, depthWrite: false });
   for (const m of meshes) group.add(new THREE.Mesh(meshGeometry(m), material));
   return group;
+}
+
+/** The swept-coverage cells on the target surfaces, coloured by how many footprints reach them. */
+function coverageLayer(map, meshes) {
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.BufferAttribute(cellCorners(meshes, map.subdivisions), 3));
+  const colors = cellColors(map.hits);
+  const lin = new THREE.Color();
+  for (let i = 0; i < colors.length; i += 3) {
+    lin.setRGB(colors[i], colors[i + 1], colors[i + 2], THREE.SRGBColorSpace);
+    colors[i] = lin.r; colors[i + 1] = lin.g; colors[i + 2] = lin.b;
+  }
+  g.setAttribute('color', new THREE.BufferAttribute(colors, 3));
+  g.computeBoundingSphere();
+  // Drawn just in front of the surface (polygon offset) so it never fights with the surface layer.
+  return new THREE.Mesh(g, new THREE.MeshBasicMaterial({ vertexColors: true, side: THREE.DoubleSide,
+    polygonOffset: true, polygonOffsetFactor: -1, polygonOffsetUnits: -1 }));
 }
 
 function triangleArea(v, idx) {
@@ -230,7 +248,7 @@ export function sceneBounds(data) {
   return box;
 }
 
-/** Every static layer: {environment, surfaces, targets, candidates, guards, trajectories, labels}. */
+/** Every static layer: {environment, surfaces, coverage (null without a coverage map), targets, candidates, guards, trajectories, labels}. */
 export function buildLayers(data, bounds) {
   const size = bounds.getSize(new THREE.Vector3()).length();
   const targets = targetLayer(data);
@@ -249,6 +267,7 @@ export function buildLayers(data, bounds) {
     legLines: legs.lines,
     environment: environmentLayer(data.environment),
     surfaces: surfaceLayer(data.targetSurfaces),
+    coverage: data.coverageMap ? coverageLayer(data.coverageMap, data.targetSurfaces) : null,
     targets: targets.object,
     candidates: candidateLayer(data.candidates, size),
     guards: guardLayer(data.placements, Math.min(guardSize, 0.02 * size)),

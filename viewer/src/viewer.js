@@ -10,6 +10,7 @@ import { buildLayers, sceneBounds, srgb } from './scene.js';
 export const LAYERS = [
   ['environment', 'environment'],
   ['surfaces', 'target surfaces'],
+  ['coverage', 'swept coverage map'],
   ['targets', 'target points'],
   ['candidates', 'candidate poses'],
   ['labels', 'placement numbers'],
@@ -38,6 +39,8 @@ export class Viewer {
     this.bounds = sceneBounds(data);
     this.layers = buildLayers(data, this.bounds);
     for (const [name] of LAYERS) if (this.layers[name]) this.scene.add(this.layers[name]);
+    // The coverage map colours the target surfaces; their plain translucent layer starts hidden.
+    if (this.layers.coverage) this.layers.surfaces.visible = false;
     this.addRobots();
     this.bounds.union(this.robotBounds());
     this.size = this.bounds.getSize(new THREE.Vector3()).length();

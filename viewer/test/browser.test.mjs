@@ -75,6 +75,19 @@ for (const file of reports) {
       const fullStats = pixelStats(full, { background: to255(BACKGROUND) });
       assert.ok(fullStats.background < 0.97 * fullStats.total, `mostly background: ${JSON.stringify(fullStats)}`);
       assert.ok(fullStats.distinct > 150, `few colours: ${JSON.stringify(fullStats)}`);
+      // The swept coverage map (reports planned from target surfaces have one): drawn, and
+      // hidden for the colour checks below (its cells could match placement colours).
+      if (info.layers.includes('coverage')) {
+        const cov = await page.evaluate(() => {
+          const m = window.placecoverReport.data.coverageMap;
+          return { cells: m.hits.length, reached: m.hits.filter((h) => h > 0).length, visible: window.placecoverReport.viewer.layers.coverage.visible };
+        });
+        assert.ok(cov.cells > 100 && cov.reached > 0 && cov.visible, `coverage map: ${JSON.stringify(cov)}`);
+        await page.evaluate(() => window.placecoverReport.setLayer('coverage', false));
+        await settle(page);
+        const noMap = await shot(page);
+        assert.ok(pixelDiff(full, noMap) > 200, 'the coverage map colours the target surfaces');
+      }
       await page.evaluate(() => window.placecoverReport.setLayer('candidates', false));
       await settle(page);
       const palette = info.used.map((i) => to255(placementColor(i)));
@@ -86,7 +99,7 @@ for (const file of reports) {
       await settle(page);
       const noTargets = pixelStats(await shot(page), { background: to255(BACKGROUND), palette });
       assert.ok(noTargets.palette < 0.8 * s.palette, `hiding targets removes their colours: ${s.palette} -> ${noTargets.palette}`);
-      await page.evaluate(() => { window.placecoverReport.setLayer('targets', true); window.placecoverReport.setLayer('candidates', true); });
+      await page.evaluate(() => { window.placecoverReport.setLayer('targets', true); window.placecoverReport.setLayer('candidates', true); window.placecoverReport.setLayer('coverage', true); });
 
       // Playback: two times of one trajectory give different pictures; the joints move.
       const duration = await page.evaluate((i) => { window.placecoverReport.select(i); return window.placecoverReport.getDuration(); }, info.nearest);
