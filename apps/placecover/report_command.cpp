@@ -10,6 +10,7 @@
 #include "placecover/core/error.hpp"
 #include "placecover/core/limits.hpp"
 #include "placecover/io/report.hpp"
+#include "placecover/pipeline/export.hpp"
 #include "placecover/pipeline/timing.hpp"
 
 #ifndef PLACECOVER_VIEWER_BUNDLE
@@ -19,28 +20,15 @@
 namespace placecover::app {
 
 namespace {
-Eigen::VectorXd vectorOf(const nlohmann::json& a) {
-  const auto v = a.get<std::vector<double>>();
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
-
 // The report's speed chart of one partial solution (io::ReportOptions::speed_chart).
-nlohmann::json speedChart(const std::string& file, const std::vector<Eigen::VectorXd>& waypoints,
-                          const nlohmann::json& timing) {
-  motion::TrajectoryTiming t;
+nlohmann::json speedChart(const std::string& file, const pipeline::StoredTrajectory& stored) {
   try {
-    t.method = timing.at("method").get<std::string>();
-    t.duration_s = timing.at("duration_s").get<double>();
-    t.blend_deviation = timing.at("blend_deviation").get<std::vector<double>>();
-    t.limits.max_velocity = vectorOf(timing.at("max_velocity"));
-    t.limits.max_acceleration = vectorOf(timing.at("max_acceleration"));
-    t.limits.continuous = timing.at("continuous").get<std::vector<bool>>();
-    const pipeline::SpeedRatios r = pipeline::speedRatios(waypoints, t);
+    const pipeline::SpeedRatios r =
+        pipeline::speedRatios(stored.waypoints, pipeline::timingOf(stored));
     return {{"t", r.t}, {"ratio", r.ratio}};
-  } catch (const nlohmann::json::exception& e) {
-    throw ParseError(file, std::string("key 'trajectory.timing': ") + e.what());
   } catch (const InvalidArgument& e) {
-    throw ParseError(file, std::string("key 'trajectory.timing': ") + e.what());
+    throw ParseError(file, "key 'partial_solutions[" + std::to_string(stored.index) +
+                               "].trajectory.timing': " + e.what());
   }
 }
 
@@ -83,9 +71,8 @@ void addReportCommand(CLI::App& app, int& exit_code) {
     io::ReportOptions options;
     options.scenario = opts->scenario;
     options.warn = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-    options.speed_chart = [file = input.string()](const std::vector<Eigen::VectorXd>& waypoints,
-                                                  const nlohmann::json& timing) {
-      return speedChart(file, waypoints, timing);
+    options.speed_chart = [file = input.string()](const pipeline::StoredTrajectory& stored) {
+      return speedChart(file, stored);
     };
     limits::checkInputFile(input, limits::kMaxTextFileBytes);  // no device, FIFO or huge file
     io::writeReport(input, out, viewerBundle(), options);

@@ -330,7 +330,8 @@ json placementJson(const JsonReader& part, std::size_t k, const robot::RobotMode
                     {"tsp", rt["tsp"].number()}}}});
   if (part.has("execution_time_s")) out["execution_time_s"] = part["execution_time_s"].number();
   if (opt.speed_chart && part["trajectory"].has("timing")) {
-    json chart = opt.speed_chart(q, part["trajectory"]["timing"].raw());
+    json chart = opt.speed_chart(
+        report_detail::storedTrajectoryOf(part, static_cast<std::size_t>(model.numPlanning())));
     for (auto& t : chart["t"]) t = rounded(t.get<double>(), 1e-4);
     for (auto& joint : chart["ratio"]) {
       for (auto& r : joint) r = rounded(r.get<double>(), 1e-4);

@@ -1,5 +1,6 @@
 #pragma once
-// Pieces of the report data shared by report.cpp and report_robot.cpp (not installed).
+// Pieces of the report data shared by report.cpp, report_robot.cpp and trajectory_export.cpp
+// (not installed).
 
 #include <Eigen/Geometry>
 #include <filesystem>
@@ -9,6 +10,7 @@
 
 #include "placecover/geometry/mesh.hpp"
 #include "placecover/io/scenario.hpp"
+#include "placecover/pipeline/export.hpp"
 
 namespace placecover::io::report_detail {
 
@@ -36,6 +38,13 @@ class JsonReader {
 /// The JSON document of @p path (a regular file of at most limits::kMaxTextFileBytes).
 /// @throws ParseError naming the file: missing, not a regular file, too large, "malformed JSON"
 nlohmann::json readJsonFile(const std::filesystem::path& path);
+
+/// The stored trajectory of solution.json's partial solution @p partial (docs/solution-format.md:
+/// index, pose_index, base_pose, trajectory.waypoints and trajectory.timing) with @p joints
+/// planning joints: the one reader of `trajectory.timing` (export, and the report's speed chart).
+/// @throws ParseError naming the key: missing timing (planned before issue 23), sizes that do not
+/// fit, limits <= 0
+pipeline::StoredTrajectory storedTrajectoryOf(const JsonReader& partial, std::size_t joints);
 
 /// Rounds @p v to a multiple of @p step (shorter JSON; positions to 10 um, times to 0.1 ms).
 double rounded(double v, double step = 1e-5);

@@ -26,63 +26,6 @@ Eigen::VectorXd vectorOf(const JsonReader& r, std::size_t n) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-pipeline::StoredTrajectory readPartial(const JsonReader& p, std::size_t joints) {
-  pipeline::StoredTrajectory s;
-  s.index = static_cast<int>(p["index"].integer());
-  s.pose_index = static_cast<int>(p["pose_index"].integer());
-  const JsonReader pose = p["base_pose"];
-  s.X_WB.translation() =
-      Eigen::Vector3d(pose["x"].number(), pose["y"].number(), pose["z"].number());
-  const std::vector<double> wxyz = pose["quaternion_wxyz"].numbers();
-  Eigen::Quaterniond rot(wxyz.size() == 4 ? wxyz[0] : 0.0, wxyz.size() == 4 ? wxyz[1] : 0.0,
-                         wxyz.size() == 4 ? wxyz[2] : 0.0, wxyz.size() == 4 ? wxyz[3] : 0.0);
-  if (wxyz.size() != 4 || rot.norm() < 1e-9) {
-    pose["quaternion_wxyz"].fail("expected a non-zero quaternion [w, x, y, z]");
-  }
-  s.X_WB.linear() = rot.normalized().toRotationMatrix();
-  const JsonReader traj = p["trajectory"];
-  const JsonReader wps = traj["waypoints"];
-  for (std::size_t i = 0; i < wps.size(); ++i) s.waypoints.push_back(vectorOf(wps.at(i), joints));
-  if (s.waypoints.empty()) wps.fail("expected at least one waypoint");
-  if (!traj.has("timing")) {
-    traj.fail(
-        "has no 'timing' (solution.json of a placecover without time parameterisation: "
-        "plan again)");
-  }
-  const JsonReader t = traj["timing"];
-  s.method = t["method"].string();
-  s.duration_s = t["duration_s"].number();
-  if (s.duration_s < 0) t["duration_s"].fail("expected a duration >= 0");
-  s.max_velocity = vectorOf(t["max_velocity"], joints);
-  s.max_acceleration = vectorOf(t["max_acceleration"], joints);
-  for (const char* key : {"max_velocity", "max_acceleration"}) {
-    const Eigen::VectorXd& v =
-        std::string(key) == "max_velocity" ? s.max_velocity : s.max_acceleration;
-    if (!(v.array() > 0.0).all()) t[key].fail("expected limits > 0");
-  }
-  if (t.has("blend_deviation")) {
-    s.blend_deviation = t["blend_deviation"].numbers();
-    if (s.blend_deviation.size() != s.waypoints.size()) {
-      t["blend_deviation"].fail("expected " + std::to_string(s.waypoints.size()) +
-                                " values (one per waypoint), got " +
-                                std::to_string(s.blend_deviation.size()));
-    }
-  } else if (s.method == "totg") {
-    t.fail("missing key 'blend_deviation'");
-  }
-  if (t.has("continuous")) {
-    const JsonReader c = t["continuous"];
-    if (c.size() != 0 && c.size() != joints) {
-      c.fail("expected " + std::to_string(joints) + " flags (one per joint)");
-    }
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      if (!c.at(i).raw().is_boolean()) c.at(i).fail("expected true or false");
-      s.continuous.push_back(c.at(i).raw().get<bool>());
-    }
-  }
-  return s;
-}
-
 // Shortest text that reads back as the same double, with a '.' before any exponent: YAML 1.1
 // readers (PyYAML, and ROS tools built on it) read "1e-04" as a string.
 std::string num(double v) {
@@ -428,6 +371,64 @@ StoredSolution readStoredSolution(const std::filesystem::path& file) {
   return storedSolutionOf(report_detail::readJsonFile(file), file.string());
 }
 
+pipeline::StoredTrajectory report_detail::storedTrajectoryOf(const JsonReader& p,
+                                                             std::size_t joints) {
+  pipeline::StoredTrajectory s;
+  s.index = static_cast<int>(p["index"].integer());
+  s.pose_index = static_cast<int>(p["pose_index"].integer());
+  const JsonReader pose = p["base_pose"];
+  s.X_WB.translation() =
+      Eigen::Vector3d(pose["x"].number(), pose["y"].number(), pose["z"].number());
+  const std::vector<double> wxyz = pose["quaternion_wxyz"].numbers();
+  Eigen::Quaterniond rot(wxyz.size() == 4 ? wxyz[0] : 0.0, wxyz.size() == 4 ? wxyz[1] : 0.0,
+                         wxyz.size() == 4 ? wxyz[2] : 0.0, wxyz.size() == 4 ? wxyz[3] : 0.0);
+  if (wxyz.size() != 4 || rot.norm() < 1e-9) {
+    pose["quaternion_wxyz"].fail("expected a non-zero quaternion [w, x, y, z]");
+  }
+  s.X_WB.linear() = rot.normalized().toRotationMatrix();
+  const JsonReader traj = p["trajectory"];
+  const JsonReader wps = traj["waypoints"];
+  for (std::size_t i = 0; i < wps.size(); ++i) s.waypoints.push_back(vectorOf(wps.at(i), joints));
+  if (s.waypoints.empty()) wps.fail("expected at least one waypoint");
+  if (!traj.has("timing")) {
+    traj.fail(
+        "has no 'timing' (solution.json of a placecover without time parameterisation: "
+        "plan again)");
+  }
+  const JsonReader t = traj["timing"];
+  s.method = t["method"].string();
+  s.duration_s = t["duration_s"].number();
+  if (s.duration_s < 0) t["duration_s"].fail("expected a duration >= 0");
+  s.max_velocity = vectorOf(t["max_velocity"], joints);
+  s.max_acceleration = vectorOf(t["max_acceleration"], joints);
+  for (const char* key : {"max_velocity", "max_acceleration"}) {
+    const Eigen::VectorXd& v =
+        std::string(key) == "max_velocity" ? s.max_velocity : s.max_acceleration;
+    if (!(v.array() > 0.0).all()) t[key].fail("expected limits > 0");
+  }
+  if (t.has("blend_deviation")) {
+    s.blend_deviation = t["blend_deviation"].numbers();
+    if (s.blend_deviation.size() != s.waypoints.size()) {
+      t["blend_deviation"].fail("expected " + std::to_string(s.waypoints.size()) +
+                                " values (one per waypoint), got " +
+                                std::to_string(s.blend_deviation.size()));
+    }
+  } else if (s.method == "totg") {
+    t.fail("missing key 'blend_deviation'");
+  }
+  if (t.has("continuous")) {
+    const JsonReader c = t["continuous"];
+    if (c.size() != 0 && c.size() != joints) {
+      c.fail("expected " + std::to_string(joints) + " flags (one per joint)");
+    }
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      if (!c.at(i).raw().is_boolean()) c.at(i).fail("expected true or false");
+      s.continuous.push_back(c.at(i).raw().get<bool>());
+    }
+  }
+  return s;
+}
+
 StoredSolution storedSolutionOf(const json& doc, const std::string& source) {
   const JsonReader root(doc, source);
   if (!doc.is_object() || doc.value("format", "") != "placecover-solution") {
@@ -439,7 +440,8 @@ StoredSolution storedSolutionOf(const json& doc, const std::string& source) {
   if (out.joint_names.empty()) names.fail("expected at least one joint name");
   const JsonReader partials = root["partial_solutions"];
   for (std::size_t i = 0; i < partials.size(); ++i) {
-    out.partials.push_back(readPartial(partials.at(i), out.joint_names.size()));
+    out.partials.push_back(
+        report_detail::storedTrajectoryOf(partials.at(i), out.joint_names.size()));
   }
   readMission(root, out);
   return out;

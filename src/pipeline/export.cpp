@@ -29,8 +29,7 @@ void checkSampling(const std::string& what, double duration, double dt) {
 }
 }  // namespace
 
-SampledTrajectory sampleStoredTrajectory(const StoredTrajectory& stored, double dt) {
-  checkSampling("a trajectory", stored.duration_s, dt);
+motion::TrajectoryTiming timingOf(const StoredTrajectory& stored) {
   motion::TrajectoryTiming timing;
   timing.method = stored.method;
   timing.duration_s = stored.duration_s;
@@ -38,7 +37,13 @@ SampledTrajectory sampleStoredTrajectory(const StoredTrajectory& stored, double 
   timing.limits.max_velocity = stored.max_velocity;
   timing.limits.max_acceleration = stored.max_acceleration;
   timing.limits.continuous = stored.continuous;
-  const std::unique_ptr<motion::TimedPath> path = motion::retime(stored.waypoints, timing);
+  return timing;
+}
+
+SampledTrajectory sampleStoredTrajectory(const StoredTrajectory& stored, double dt) {
+  checkSampling("a trajectory", stored.duration_s, dt);
+  const std::unique_ptr<motion::TimedPath> path =
+      motion::retime(stored.waypoints, timingOf(stored));
   const double duration = path->duration();
   if (!(std::abs(duration - stored.duration_s) <= 1e-6 + 1e-9 * stored.duration_s)) {
     throw InvalidArgument(

@@ -302,6 +302,35 @@ TEST_F(ReportData, ACoverageMapOfAnotherSurfaceIsAnErrorNamingTheKey) {
   EXPECT_TRUE(io::solutionReportData(doc, "out/solution.json")["coverage_map"].is_null());
 }
 
+TEST_F(ReportData, SpeedChartGetsTheStoredTrajectoryOfTheExportReader) {
+  io::ReportOptions opt;
+  std::vector<std::size_t> waypoints;
+  opt.speed_chart = [&](const pipeline::StoredTrajectory& s) {
+    waypoints.push_back(s.waypoints.size());
+    EXPECT_GT(s.duration_s, 0.0);
+    EXPECT_EQ(s.max_velocity.size(), static_cast<Eigen::Index>(model().numPlanning()));
+    return json{{"t", {0.0, s.duration_s}}, {"ratio", json::array()}};
+  };
+  const json d = io::solutionReportData(solution(), "out/solution.json", opt);
+  ASSERT_EQ(waypoints.size(), solution()["partial_solutions"].size());
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    EXPECT_EQ(waypoints[k], solution()["partial_solutions"][k]["trajectory"]["waypoints"].size());
+    EXPECT_EQ(d["placements"][k]["speed"]["t"].size(), 2U);
+  }
+  // A bad timing record is an error of the file naming the key, as in `export`.
+  json bad = solution();
+  bad["partial_solutions"][1]["trajectory"]["timing"]["max_velocity"][0] = -1.0;
+  try {
+    io::solutionReportData(bad, "out/solution.json", opt);
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "key 'partial_solutions[1].trajectory.timing.max_velocity': expected limits > 0"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(ReportData, ChartSeriesOfASingleRun) {
   const json& f7 = data()["charts"]["fig7"];
   const json& parts = solution()["partial_solutions"];

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "placecover/pipeline/export.hpp"
+
 namespace placecover::io {
 
 /// Format name and version of the embedded data document (checked by the viewer).
@@ -31,13 +33,11 @@ struct ReportOptions {
   /// changed since the plan (recorded hash H, now N); the report uses the plan's scenario text
   /// but the current robot files". Empty: each line goes to log::warn.
   std::function<void(const std::string&)> warn;
-  /// Optional: the speed chart of one partial solution, from its planning waypoints and its
-  /// `trajectory.timing` record: {"t": [s], "ratio": [[|qd_j| / v_j per sample] per joint]}.
-  /// io runs no algorithm, so the caller samples the trajectory (the CLI:
-  /// pipeline::speedRatios). Empty, or a solution without timing: no chart.
-  std::function<nlohmann::json(const std::vector<Eigen::VectorXd>& waypoints,
-                               const nlohmann::json& timing)>
-      speed_chart;
+  /// Optional: the speed chart of one partial solution, from its stored trajectory (read by the
+  /// same reader as `export`): {"t": [s], "ratio": [[|qd_j| / v_j per sample] per joint]}. io
+  /// runs no algorithm, so the caller samples the trajectory (the CLI: pipeline::speedRatios of
+  /// pipeline::timingOf). Empty, or a solution without timing: no chart.
+  std::function<nlohmann::json(const pipeline::StoredTrajectory& stored)> speed_chart;
 };
 
 /// Builds the data document of a solution: scenario meta data, metrics, the robot (URDF text

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "placecover/motion/time_parameterization.hpp"
+
 namespace placecover::pipeline {
 
 /// One partial solution's stored trajectory.
@@ -35,6 +37,9 @@ struct SampledTrajectory {
   std::vector<double> t;
   std::vector<Eigen::VectorXd> q, qd, qdd;
 };
+
+/// The timing record of @p stored (what motion::retime rebuilds the trajectory from).
+motion::TrajectoryTiming timingOf(const StoredTrajectory& stored);
 
 /// Rebuilds @p stored and samples it every @p dt.
 /// @throws InvalidArgument when dt is outside [limits::kMinExportStep, limits::kMaxExportStep],
