@@ -199,6 +199,10 @@ nlohmann::json metricsToJson(const pipeline::PreparedProblem& p, const placement
                         {"setup", setup_seconds},
                         {"verification", sel.verification_s},
                         {"selection", sel.selection_s}}}};
+  if (std::any_of(sol.partials.begin(), sol.partials.end(),
+                  [](const auto& part) { return part.sample_check.dt_s > 0.0; })) {
+    m["invalid_samples"] = sol.invalidSamples();
+  }
   m["selection"] = {{"relation", sel.relation},
                     {"selector", sel.selector},
                     {"bound_pairs", sel.bound_pairs},
@@ -259,6 +263,15 @@ nlohmann::json partialToJson(const robot::RobotModel& model, const placement::Pa
                                    {"max_acceleration", vec(t.limits.max_acceleration)},
                                    {"continuous", continuous}};
     out["execution_time_s"] = t.duration_s;
+  }
+  const placement::SampleCheck& c = part.sample_check;
+  if (c.dt_s > 0.0) {
+    out["sample_check"] = {{"dt_s", c.dt_s},
+                           {"samples", c.samples},
+                           {"invalid_samples", c.invalid},
+                           {"blends_shrunk", c.blends_shrunk},
+                           {"detours", c.detours},
+                           {"timings", c.timings}};
   }
   if (part.swept.total_area_m2 > 0.0) {
     out["swept_coverage"] = part.swept.fraction();

@@ -529,11 +529,26 @@ std::unique_ptr<TimedPath> timeParameterize(const std::vector<Eigen::VectorXd>& 
         if (options.exact[k]) exact[d.of_waypoint[k]] = true;
       }
     }
+    std::vector<double> cap(d.points.size(), std::numeric_limits<double>::infinity());
+    if (!options.max_blend.empty()) {
+      if (options.max_blend.size() != w.size()) {
+        bad(std::string(fn) + ": expected max_blend of size " + std::to_string(w.size()) +
+            ", got " + std::to_string(options.max_blend.size()));
+      }
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        const double v = options.max_blend[k];
+        if (std::isnan(v) || v < 0.0) {
+          bad(std::string(fn) + ": expected max_blend[" + std::to_string(k) + "] >= 0, got " +
+              std::to_string(v));
+        }
+        cap[d.of_waypoint[k]] = std::min(cap[d.of_waypoint[k]], v);
+      }
+    }
     std::vector<std::size_t> first_waypoint(d.points.size(), 0);
     for (std::size_t k = w.size(); k-- > 0;) first_waypoint[d.of_waypoint[k]] = k;
     for (std::size_t k = 1; k + 1 < d.points.size(); ++k) {
       if (exact[k] && !options.exact_check) continue;
-      dev[k] = allowedDeviation(d.corners[k], options.max_deviation);
+      dev[k] = std::min(allowedDeviation(d.corners[k], options.max_deviation), cap[k]);
       if ((!options.check && !exact[k]) || dev[k] == 0.0) continue;
       for (int tries = 0;; ++tries) {
         if (tries == kHalvings) {

@@ -364,6 +364,8 @@ placement::Solution plan(const PreparedProblem& p, const PlannerConfig& config,
   timing.coverage_radius = config.task.coverage_radius;
   timing.standoff = config.task.standoff;
   timing.wrap_continuous = config.algorithm.continuous_joints == "wrap";
+  timing.sample_dt = config.algorithm.sample_check;
+  timing.repair = config.algorithm.sample_repair;
   timeSolution(solution, *p.validator, p.timing_limits, timing, p.targets.get());
   if (p.mission.objective == "time") {
     improveMissionTime(solution, p, config, planners, timing);

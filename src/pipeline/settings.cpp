@@ -87,6 +87,13 @@ constexpr SettingRow kRows[] = {
     choice("algorithm.guard_pass", PLACECOVER_FIELD(algorithm.guard_pass), "blend", "stop|blend",
            "the timed trajectories stop at every guard, or blend where coverage is kept")
         .perMode("stop"),
+    number("algorithm.sample_check", "s", PLACECOVER_FIELD(algorithm.sample_check), 0.001,
+           closed(0, 1),
+           "step at which every timed trajectory is checked by the validator (0: off)")
+        .perMode(0.0),
+    flag("algorithm.sample_repair", PLACECOVER_FIELD(algorithm.sample_repair), true,
+         "invalid checked samples are repaired: blend shrunk, detour on a straight segment")
+        .perMode(false),
     number("algorithm.max_placements", "", PLACECOVER_FIELD(algorithm.max_placements), 0,
            closed(0, static_cast<double>(limits::kMaxCandidatePoses), true),
            "stop after this many placements (0: no limit)"),

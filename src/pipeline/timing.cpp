@@ -1,12 +1,17 @@
 #include "placecover/pipeline/timing.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include "placecover/core/error.hpp"
 #include "placecover/core/timer.hpp"
+#include "placecover/motion/path.hpp"
 #include "placecover/robot/joint_space.hpp"
 #include "placecover/robot/kinematics.hpp"
 
@@ -66,6 +71,174 @@ int guardAt(const coverage::CoveragePlan& plan, std::size_t waypoint) {
   }
   return -1;
 }
+
+constexpr double kSame = 1e-12;     // equal waypoints (as the parameteriser's distinct points)
+constexpr double kOnPath = 1e-9;    // a sample this close to its segment is on a straight piece
+constexpr int kMaxScanSteps = 256;  // of the invalid stretch's scan, each way
+
+// One invalid sample of a timed trajectory.
+struct BadSample {
+  double t = 0.0;
+  Eigen::VectorXd q;
+};
+
+// The samples of @p path at t = 0, dt, 2 dt, ... and at its end (TimedPath::sampleEvery's times,
+// the samples the export writes) that @p validator rejects at @p X_WB, in time order; @p count:
+// the samples checked. Samples in parallel, each written to its own slot.
+std::vector<BadSample> invalidSamples(const motion::TimedPath& path, double dt,
+                                      const constraints::StateValidator& validator,
+                                      const Eigen::Isometry3d& X_WB, std::size_t& count) {
+  std::vector<double> times;
+  const double end = path.duration();
+  for (std::size_t i = 0;; ++i) {
+    const double t = static_cast<double>(i) * dt;
+    if (t >= end - 1e-9 * dt) break;
+    times.push_back(t);
+  }
+  times.push_back(end);
+  count = times.size();
+  std::vector<char> bad(times.size(), 0);
+  tbb::enumerable_thread_specific<constraints::ValidatorData> data(
+      [&] { return constraints::ValidatorData(validator); });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, times.size(), 512),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      constraints::ValidatorData& d = data.local();
+                      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                        bad[i] = validator.isValid(d, path.sample(times[i]).q, X_WB) ? 0 : 1;
+                      }
+                    });
+  std::vector<BadSample> out;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (bad[i] != 0) out.push_back({times[i], path.sample(times[i]).q});
+  }
+  return out;
+}
+
+Eigen::VectorXd nearestOnSegment(const Eigen::VectorXd& q, const Eigen::VectorXd& a,
+                                 const Eigen::VectorXd& b) {
+  const Eigen::VectorXd d = b - a;
+  const double f = std::clamp((q - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  return a + f * d;
+}
+
+// A detour around the invalid stretch of the straight segment a -> b at its point p (a and b
+// valid): the stretch (scanned at step / 16), widened by step on each side to qa .. qb, is
+// replaced by qa -> q -> qb with q beside the stretch's middle: q = middle + r e, e the unit
+// joint axes (each sign) made orthogonal to the segment, r = 0.5, 1, 2, 4 times the half width,
+// the first q whose two segments are valid at step / 16. Returns the waypoints to insert
+// between a and b (qa and qb only when they are not a and b), or none.
+std::vector<Eigen::VectorXd> detour(const constraints::StateValidator& validator,
+                                    constraints::ValidatorData& data, const Eigen::VectorXd& a,
+                                    const Eigen::VectorXd& b, const Eigen::VectorXd& p,
+                                    const Eigen::Isometry3d& X_WB, double step) {
+  const double len = (b - a).norm();
+  const Eigen::VectorXd u = (b - a) / len;
+  const double fine = step / 16.0;
+  const auto at = [&](double s) -> Eigen::VectorXd { return a + std::clamp(s, 0.0, len) * u; };
+  const auto valid = [&](double s) { return validator.isValid(data, at(s), X_WB); };
+  const double f = std::clamp((p - a).dot(u), 0.0, len);
+  double lo = f, hi = f;
+  for (int n = 0; lo > 0.0 && !valid(lo); ++n) {
+    if (n == kMaxScanSteps) return {};
+    lo = std::max(0.0, lo - fine);
+  }
+  for (int n = 0; hi < len && !valid(hi); ++n) {
+    if (n == kMaxScanSteps) return {};
+    hi = std::min(len, hi + fine);
+  }
+  lo = std::max(0.0, lo - step);
+  hi = std::min(len, hi + step);
+  const Eigen::VectorXd qa = at(lo), qb = at(hi);
+  if (!validator.isValid(data, qa, X_WB) || !validator.isValid(data, qb, X_WB)) return {};
+  const Eigen::VectorXd mid = 0.5 * (qa + qb);
+  const double half = 0.5 * (hi - lo);
+  Eigen::VectorXd scratch;
+  for (const double r : {0.5, 1.0, 2.0, 4.0}) {
+    for (Eigen::Index j = 0; j < u.size(); ++j) {
+      Eigen::VectorXd e = -u[j] * u;
+      e[j] += 1.0;
+      if (e.norm() < 0.1) continue;
+      e.normalize();
+      for (const double sign : {1.0, -1.0}) {
+        const Eigen::VectorXd q = mid + sign * r * half * e;
+        if (!validator.isValid(data, q, X_WB) ||
+            !motion::validateSegment(validator, data, qa, q, X_WB, fine, scratch) ||
+            !motion::validateSegment(validator, data, q, qb, X_WB, fine, scratch)) {
+          continue;
+        }
+        std::vector<Eigen::VectorXd> out;
+        if (lo > 0.0) out.push_back(qa);
+        out.push_back(q);
+        if (hi < len) out.push_back(qb);
+        return out;
+      }
+    }
+  }
+  return {};
+}
+
+// The repair of one round (TimingStepSettings::repair): each invalid sample of @p timed is
+// placed by the waypoint times: between the times of waypoints i and i + 1 it lies on the
+// second half of i's blend, on the straight segment, or on the first half of i + 1's blend. Off
+// the segment: the nearer of the two blends is halved (cap), down to a stop. On it: a detour on
+// that segment (the first invalid sample of each segment). Returns true when anything changed.
+bool repairSamples(placement::PartialSolution& part, const std::vector<BadSample>& bad,
+                   const motion::TimedPath& timed, std::vector<double>& cap,
+                   std::vector<bool>& exact, const constraints::StateValidator& validator,
+                   constraints::ValidatorData& data, robot::RobotData& fk, double step) {
+  std::vector<Eigen::VectorXd>& w = part.plan.trajectory;
+  const std::size_t n = w.size();
+  if (n < 2) return false;
+  const std::vector<double>& times = timed.waypointTimes();
+  const std::vector<double>& dev = timed.blendDeviations();
+  std::vector<char> shrink(n, 0);
+  std::vector<std::pair<std::size_t, Eigen::VectorXd>> detours;  // ascending segments
+  for (const BadSample& s : bad) {
+    auto i =
+        static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), s.t) - times.begin());
+    i = std::min(i == 0 ? 0 : i - 1, n - 2);
+    while (i + 2 < n && (w[i + 1] - w[i]).norm() <= kSame) ++i;
+    if ((w[i + 1] - w[i]).norm() <= kSame) continue;
+    const Eigen::VectorXd p = nearestOnSegment(s.q, w[i], w[i + 1]);
+    if ((s.q - p).norm() > kOnPath) {
+      std::size_t k = (s.q - w[i]).norm() <= (s.q - w[i + 1]).norm() ? i : i + 1;
+      if (dev[k] == 0.0) k = k == i ? i + 1 : i;
+      if (dev[k] > 0.0) shrink[k] = 1;
+    } else if (detours.empty() || detours.back().first != i) {
+      detours.emplace_back(i, p);
+    }
+  }
+  bool changed = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (shrink[k] == 0) continue;
+    const double next = 0.5 * dev[k];
+    cap[k] = next < step / 8.0 ? 0.0 : next;
+    ++part.sample_check.blends_shrunk;
+    changed = true;
+  }
+  const robot::RobotModel& model = validator.robot();
+  for (auto it = detours.rbegin(); it != detours.rend(); ++it) {
+    const std::size_t i = it->first;
+    const std::vector<Eigen::VectorXd> extra =
+        detour(validator, data, w[i], w[i + 1], it->second, part.X_WB, step);
+    if (extra.empty()) continue;
+    motion::JointPath sub = {w[i]};
+    sub.insert(sub.end(), extra.begin(), extra.end());
+    sub.push_back(w[i + 1]);
+    part.plan.path_length_m += motion::toolPathLength(model, fk, sub, step) -
+                               motion::toolPathLength(model, fk, {w[i], w[i + 1]}, step);
+    const auto at = static_cast<std::ptrdiff_t>(i + 1);
+    w.insert(w.begin() + at, extra.begin(), extra.end());
+    if (i + 1 <= part.plan.waypoint_guard.size()) {
+      part.plan.waypoint_guard.insert(part.plan.waypoint_guard.begin() + at, extra.size(), -1);
+    }
+    cap.insert(cap.begin() + at, extra.size(), std::numeric_limits<double>::infinity());
+    exact.insert(exact.begin() + at, extra.size(), false);
+    ++part.sample_check.detours;
+    changed = true;
+  }
+  return changed;
+}
 }  // namespace
 
 void timeSolution(placement::Solution& solution, const constraints::StateValidator& validator,
@@ -114,7 +287,29 @@ void timeSolution(placement::Solution& solution, const constraints::StateValidat
                                        assigned[static_cast<std::size_t>(g)], *targets);
       };
     }
-    const auto timed = motion::timeParameterize(part.plan.trajectory, limits, options);
+    part.sample_check = {};
+    std::unique_ptr<motion::TimedPath> timed;
+    std::vector<double> cap;  // per waypoint, the repair's largest blend deviation
+    for (int round = 1;; ++round) {
+      options.max_blend = cap;
+      timed = motion::timeParameterize(part.plan.trajectory, limits, options);
+      part.sample_check.timings = round;
+      if (!(settings.sample_dt > 0.0)) break;
+      std::size_t count = 0;
+      const std::vector<BadSample> bad =
+          invalidSamples(*timed, settings.sample_dt, validator, part.X_WB, count);
+      part.sample_check.dt_s = settings.sample_dt;
+      part.sample_check.samples = count;
+      part.sample_check.invalid = bad.size();
+      if (bad.empty() || !settings.repair || round == kMaxRepairTimings) break;
+      if (cap.empty()) {
+        cap.assign(part.plan.trajectory.size(), std::numeric_limits<double>::infinity());
+      }
+      if (!repairSamples(part, bad, *timed, cap, options.exact, validator, data, fk,
+                         settings.check_step)) {
+        break;
+      }
+    }
     part.timing = motion::timingOf(*timed, limits);
   });
   solution.timing_s = watch.seconds();

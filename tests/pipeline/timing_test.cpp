@@ -12,7 +12,9 @@
 #include <numbers>
 #include <vector>
 
+#include "../motion/motion_scenes.hpp"
 #include "placecover/io/scenario_run.hpp"
+#include "placecover/motion/path.hpp"
 #include "placecover/pipeline/export.hpp"
 #include "placecover/pipeline/problem.hpp"
 #include "placecover/robot/kinematics.hpp"
@@ -213,6 +215,160 @@ TEST(Timing, ExportAcrossAContinuousJointsPiHasBoundedVelocities) {
     EXPECT_NEAR(s.q.back()[0], -2.5 + turn, 1e-9);  // unwrapped past pi
     EXPECT_LT(s.duration_s, 2.0);  // 0.78 rad of short way, not 5.5 rad the long way round
   }
+}
+
+// The sample check and its repair (TimingStepSettings::sample_dt, repair) on a ball of radius
+// 0.05 m that two prismatic joints move in the plane (joint space = the ball's centre), so the
+// contacts are known exactly: a 1 mm cube dips 2e-5 m into the ball's path between two of the
+// 0.01 m checks of a straight segment, or between two of the blend's checked states.
+std::shared_ptr<const robot::RobotModel> planarBall() {
+  robot::RobotDescription d;
+  d.name = "ball";
+  for (const char* n : {"base", "cart", "ball"}) {
+    robot::Link l;
+    l.name = n;
+    l.inertial.mass = 1.0;
+    d.links.push_back(l);
+  }
+  robot::Shape ball;
+  ball.type = robot::ShapeType::kSphere;
+  ball.size = Eigen::Vector3d(0.05, 0, 0);
+  d.links[2].collisions = {ball};
+  for (int i = 0; i < 2; ++i) {
+    robot::Joint j;
+    j.name = i == 0 ? "jx" : "jy";
+    j.type = robot::JointType::kPrismatic;
+    j.parent_link = i;
+    j.child_link = i + 1;
+    j.axis = i == 0 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    j.lower = -1.0;
+    j.upper = 2.0;
+    j.max_velocity = 0.2;
+    d.joints.push_back(j);
+  }
+  d.base_link = "base";
+  d.tool_link = "ball";
+  d.tool_axis_T = Eigen::Vector3d::UnitX();
+  d.planning_joints = {"jx", "jy"};
+  return std::make_shared<const robot::RobotModel>(std::move(d));
+}
+
+motion::TimingLimits ballLimits() {
+  motion::TimingLimits l;
+  l.max_velocity = Eigen::Vector2d(0.2, 0.2);
+  l.max_acceleration = Eigen::Vector2d(1.0, 1.0);
+  return l;
+}
+
+placement::Solution onePartial(std::vector<Eigen::VectorXd> waypoints) {
+  placement::Solution sol;
+  sol.partials.emplace_back();
+  sol.partials[0].plan.waypoint_guard.assign(waypoints.size(), -1);
+  sol.partials[0].plan.trajectory = std::move(waypoints);
+  return sol;
+}
+
+// Invalid samples of the stored timing (motion::retime, as the export), every 1 ms.
+int invalidOfRecord(const placement::PartialSolution& part,
+                    const constraints::StateValidator& validator) {
+  const auto path = motion::retime(part.plan.trajectory, part.timing);
+  constraints::ValidatorData data(validator);
+  int invalid = 0;
+  for (const motion::TimedState& s : path->sampleEvery(1e-3)) {
+    if (!validator.isValid(data, s.q, part.X_WB)) ++invalid;
+  }
+  return invalid;
+}
+
+TimingStepSettings sampleChecked(bool repair) {
+  TimingStepSettings s;
+  s.blend_deviation = 0.05;
+  s.check_step = 0.01;
+  s.sample_dt = 1e-3;
+  s.repair = repair;
+  return s;
+}
+
+TEST(Timing, SampleCheckCountsAndRepairRoutesAroundAContactBetweenEdgeChecks) {
+  const auto validator = motion_testing::makeValidator(
+      planarBall(),
+      {motion_testing::boxObstacle("chip", Eigen::Vector3d::Constant(1e-3),
+                                   Eigen::Vector3d(0.505, -0.05 - 5e-4 + 2e-5, 0.0))});
+  const std::vector<Eigen::VectorXd> path = {Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0),
+                                             Eigen::Vector2d(1, 0.3)};
+  constraints::ValidatorData data(*validator);
+  // The edge planner's check passes; the segment itself is invalid between two checks.
+  ASSERT_TRUE(motion::validatePath(*validator, data, path, Eigen::Isometry3d::Identity(), 0.01));
+  ASSERT_FALSE(validator->isValid(data, Eigen::Vector2d(0.505, 0), Eigen::Isometry3d::Identity()));
+
+  placement::Solution counted = onePartial(path);
+  timeSolution(counted, *validator, ballLimits(), sampleChecked(false));
+  const auto& c = counted.partials[0];
+  EXPECT_EQ(c.plan.trajectory, path);  // counted only: the plan stays as it is
+  EXPECT_GT(c.sample_check.invalid, 0U);
+  EXPECT_EQ(c.sample_check.invalid, static_cast<std::size_t>(invalidOfRecord(c, *validator)));
+  EXPECT_EQ(c.sample_check.samples, motion::retime(path, c.timing)->sampleEvery(1e-3).size());
+  EXPECT_EQ(c.sample_check.timings, 1);
+  EXPECT_EQ(counted.invalidSamples(), c.sample_check.invalid);
+
+  placement::Solution repaired = onePartial(path);
+  timeSolution(repaired, *validator, ballLimits(), sampleChecked(true));
+  const auto& r = repaired.partials[0];
+  EXPECT_EQ(r.sample_check.invalid, 0U);
+  EXPECT_EQ(invalidOfRecord(r, *validator), 0);
+  EXPECT_GE(r.sample_check.detours, 1);
+  EXPECT_GT(r.sample_check.timings, 1);
+  ASSERT_GT(r.plan.trajectory.size(), path.size());
+  EXPECT_EQ(r.plan.waypoint_guard.size(), r.plan.trajectory.size());
+  EXPECT_EQ(r.plan.trajectory.front(), path.front());
+  EXPECT_EQ(r.plan.trajectory.back(), path.back());
+  EXPECT_TRUE(motion::validatePath(*validator, data, r.plan.trajectory,
+                                   Eigen::Isometry3d::Identity(), 0.01 / 16));
+  // The detour stays near the segment it replaces.
+  for (const auto& q : r.plan.trajectory)
+    EXPECT_LT(std::min(std::abs(q[1]), std::abs(q[0] - 1)), 0.1);
+}
+
+TEST(Timing, SampleCheckCountsAndRepairShrinksABlendInvalidBetweenItsChecks) {
+  // The blend at the corner (0.5, 0) of a 90 degree turn: per-joint deviation 0.05, so the
+  // Euclidean one 0.05 sqrt 2, tangent distance l = dev sin 45 / (1 - cos 45), centre
+  // (0.5 - l, l), radius l; its 0.01 checks split the arc into 27 (odd), so its middle lies
+  // between two checked states. The cube sits on the centre's side of the middle.
+  const double dev = 0.05 * std::sqrt(2.0);
+  const double h = std::numbers::pi / 4;
+  const double l = dev * std::sin(h) / (1 - std::cos(h));
+  const Eigen::Vector3d centre(0.5 - l, l, 0);
+  const Eigen::Vector3d out = Eigen::Vector3d(1, -1, 0).normalized();
+  const Eigen::Vector3d middle = centre + l * out;
+  ASSERT_EQ(std::ceil(l * std::numbers::pi / 2 / 0.01), 27.0);
+  const auto validator = motion_testing::makeValidator(
+      planarBall(),
+      {motion_testing::boxObstacle("chip", Eigen::Vector3d::Constant(1e-3),
+                                   middle - (0.05 + 5e-4 * std::sqrt(2.0) - 2e-5) * out)});
+  const std::vector<Eigen::VectorXd> path = {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.5, 0),
+                                             Eigen::Vector2d(0.5, 0.5)};
+  constraints::ValidatorData data(*validator);
+  ASSERT_TRUE(motion::validatePath(*validator, data, path, Eigen::Isometry3d::Identity(), 1e-3));
+  ASSERT_FALSE(validator->isValid(data, middle.head<2>(), Eigen::Isometry3d::Identity()));
+
+  placement::Solution counted = onePartial(path);
+  timeSolution(counted, *validator, ballLimits(), sampleChecked(false));
+  const auto& c = counted.partials[0];
+  EXPECT_NEAR(c.timing.blend_deviation[1], dev, 1e-12);  // the blend check passed it
+  EXPECT_GT(c.sample_check.invalid, 0U);
+  EXPECT_EQ(c.sample_check.invalid, static_cast<std::size_t>(invalidOfRecord(c, *validator)));
+
+  placement::Solution repaired = onePartial(path);
+  timeSolution(repaired, *validator, ballLimits(), sampleChecked(true));
+  const auto& r = repaired.partials[0];
+  EXPECT_EQ(r.plan.trajectory, path);  // no detour: the polyline is valid
+  EXPECT_EQ(r.sample_check.invalid, 0U);
+  EXPECT_EQ(invalidOfRecord(r, *validator), 0);
+  EXPECT_GE(r.sample_check.blends_shrunk, 1);
+  EXPECT_EQ(r.sample_check.detours, 0);
+  EXPECT_GT(r.timing.blend_deviation[1], 0.0);  // shrunk, not a stop
+  EXPECT_LT(r.timing.blend_deviation[1], dev);
+  EXPECT_GE(r.timing.duration_s, c.timing.duration_s);
 }
 
 }  // namespace

@@ -65,6 +65,11 @@ struct TimingOptions {
   /// a rejected blend shrinks as one check rejects, down to the exact stop. Unset: exact
   /// waypoints are never blended.
   ExactBlendCheck exact_check;
+  /// Optional: the largest blend deviation at each waypoint (size = waypoints; Euclidean, as
+  /// TimedPath::blendDeviations() reports it; 0 = no blend there), on top of max_deviation;
+  /// equal consecutive waypoints take the smallest of theirs. Empty: no cap. The timing step
+  /// uses it to shrink a blend whose timed samples were found invalid (pipeline/timing.hpp).
+  std::vector<double> max_blend;
   BlendCheck check;                ///< optional re-validation of each blend
   double check_step = 0.01;        ///< rad or m between checked blend states
   double integration_step = 1e-3;  ///< s, phase-plane integration step

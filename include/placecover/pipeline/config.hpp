@@ -33,6 +33,12 @@ struct AlgorithmConfig {
   /// stop | blend: the timing step passes every guard exactly, or blends a guard where the blend
   /// keeps the guard's share of the coverage (pipeline::TimingStepSettings::blend_guards).
   std::string guard_pass;
+  /// s: the timing step checks every timed trajectory at this sampling step under the state
+  /// validator (0: no check); pipeline::TimingStepSettings::sample_dt.
+  double sample_check{};
+  /// the timing step repairs invalid samples (shrinks the blend, or routes a detour around a
+  /// thin contact on a straight segment); pipeline::TimingStepSettings::repair.
+  bool sample_repair{};
   /// "paper": the published method bit for bit (map relation, greedy); "best" (default): the
   /// verified relation with the lazy greedy selector and redundancy pruning.
   std::string mode;

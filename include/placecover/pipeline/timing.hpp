@@ -24,7 +24,23 @@ struct TimingStepSettings {
   /// The plan wrapped the continuous planning joints (algorithm.continuous_joints: wrap): their
   /// trajectories are unwrapped, and the timing records them as continuous.
   bool wrap_continuous = false;
+  /// s: every timed trajectory is sampled at this step (t = 0, dt, 2 dt, ..., the end: the
+  /// samples `placecover export --dt` writes) and each sample checked with the validator
+  /// (PartialSolution::sample_check); 0: no check.
+  double sample_dt = 0.0;
+  /// With sample_dt: invalid samples are repaired, and the trajectory timed and checked again
+  /// (at most kMaxRepairTimings timings): a sample on a blend halves that blend's deviation
+  /// (below check_step / 8: a stop); a sample on a straight segment (the planned path itself
+  /// invalid between the edge planner's checks) gets a detour: the segment's invalid stretch,
+  /// widened by check_step on each side, is replaced by two segments through a point beside
+  /// its middle, both valid at check_step / 16 (deterministic candidates, no random draws).
+  /// The trajectory then has more waypoints (waypoint_guard -1); path_length_m grows by the
+  /// detour's tool path. Off: the invalid samples are only counted (mode paper).
+  bool repair = false;
 };
+
+/// Most parameterisations of one trajectory by the repair of its invalid samples.
+inline constexpr int kMaxRepairTimings = 12;
 
 /// Fraction of coverage_radius a blend at a guard keeps in hand: each point must come within
 /// (1 - kGuardBlendMargin) delta of the focus at a checked state of the blend, so that the

@@ -56,6 +56,17 @@ coverage::PlacementContext placementContext(const CombinedProblem& problem,
 bool targetReached(const CombinedSettings& settings, std::size_t covered, std::size_t points);
 
 /// One base placement and its coverage trajectory.
+/// The timing step's check of a timed trajectory (pipeline/timing.hpp): its samples every dt_s
+/// under the state validator, and what the repair changed (mode best).
+struct SampleCheck {
+  double dt_s = 0.0;        ///< s between checked samples (0: not checked)
+  std::size_t samples = 0;  ///< samples of the final timed trajectory checked
+  std::size_t invalid = 0;  ///< of those, invalid under the state validator
+  int blends_shrunk = 0;    ///< blend shrinks the repair made
+  int detours = 0;          ///< detours the repair inserted on straight segments
+  int timings = 0;          ///< parameterisations made (1: the first was valid or not repaired)
+};
+
 struct PartialSolution {
   int pose_index = -1;  ///< into CombinedProblem::G
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
@@ -66,6 +77,8 @@ struct PartialSolution {
   /// The time parameterisation of plan.trajectory (set after planning by the pipeline's timing
   /// step, pipeline/timing.hpp; method empty: not timed).
   motion::TrajectoryTiming timing;
+  /// The check of the timed trajectory's samples (dt_s 0: not checked).
+  SampleCheck sample_check;
   /// The area this partial solution's tool footprint covers (pipeline::plan after the timing
   /// step; total_area_m2 0: not computed, no target surface; hits left empty).
   coverage::SweptCoverage swept;
@@ -139,6 +152,12 @@ struct Solution {
     double t = 0.0;
     for (const auto& p : partials) t += p.timing.duration_s;
     return t;
+  }
+  /// Invalid samples over all partial solutions' checked timed trajectories.
+  std::size_t invalidSamples() const {
+    std::size_t n = 0;
+    for (const auto& p : partials) n += p.sample_check.invalid;
+    return n;
   }
   double coverage() const {
     return target_count == 0 ? 0.0 : static_cast<double>(covered.size()) / target_count;
