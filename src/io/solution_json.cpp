@@ -260,6 +260,46 @@ nlohmann::json partialToJson(const robot::RobotModel& model, const placement::Pa
                                    {"continuous", continuous}};
     out["execution_time_s"] = t.duration_s;
   }
+  const coverage::RasterPlan& r = part.raster;
+  if (r.lines > 0 || !r.segments.empty()) {
+    // task.process raster (issue 25): the process motion, docs/solution-format.md.
+    nlohmann::json segs = nlohmann::json::array();
+    for (const auto& seg : r.segments) {
+      nlohmann::json q = nlohmann::json::array();
+      nlohmann::json poses = nlohmann::json::array();
+      for (const auto& w : seg.waypoints) q.push_back(vec(w));
+      for (const auto& X : seg.tool_poses) {
+        const Eigen::Quaterniond o(X.linear());
+        poses.push_back({X.translation().x(), X.translation().y(), X.translation().z(), o.x(),
+                         o.y(), o.z(), o.w()});
+      }
+      segs.push_back({{"line", seg.line},
+                      {"waypoints", q},
+                      {"tool_poses", poses},
+                      {"length_m", seg.length_m}});
+    }
+    nlohmann::json trans = nlohmann::json::array();
+    for (const auto& tr : r.transitions) {
+      nlohmann::json q = nlohmann::json::array();
+      for (const auto& w : tr.path.waypoints) q.push_back(vec(w));
+      trans.push_back(
+          {{"from", tr.from < 0 ? nlohmann::json("transport") : nlohmann::json(tr.from)},
+           {"to", tr.to < 0 ? nlohmann::json("transport") : nlohmann::json(tr.to)},
+           {"waypoints", q},
+           {"length_m", tr.path.length_m}});
+    }
+    out["process_segments"] = std::move(segs);
+    out["transitions"] = std::move(trans);
+    out["raster"] = {{"lines", r.lines},
+                     {"line_length_m", r.line_length_m},
+                     {"process_length_m", r.process_length_m},
+                     {"transition_length_m", r.transition_length_m},
+                     {"unfollowed_m", r.unfollowed_m},
+                     {"splits", r.splits},
+                     {"unconnected", r.unconnected},
+                     {"process_time_s", r.process_time_s},
+                     {"runtime_s", r.seconds}};
+  }
   if (part.swept.total_area_m2 > 0.0) {
     out["swept_coverage"] = part.swept.fraction();
     out["overlap"] = part.swept.overlap();
@@ -337,18 +377,30 @@ nlohmann::json planToJson(const pipeline::PreparedProblem& p, const placement::S
     doc["metrics"]["runtime_s"]["mission"] = sol.mission.planning_s;
   }
   if (sol.swept.total_area_m2 > 0.0 && p.surface_cells) {
-    // Swept coverage of points mode: a footprint disc stamped at every guard (issue 25).
+    // Swept coverage (issue 25): a footprint disc stamped at every guard, or swept along every
+    // process segment in raster mode.
     doc["metrics"]["swept_coverage"] = sol.swept.fraction();
     doc["metrics"]["overlap"] = sol.swept.overlap();
     doc["metrics"]["uncovered_area_m2"] = sol.swept.uncoveredArea();
     doc["metrics"]["target_area_m2"] = sol.swept.total_area_m2;
     doc["metrics"]["runtime_s"]["swept"] = sol.swept_s;
-    doc["coverage_map"] = {{"footprint", "guards"},
-                           {"width_m", sol.swept_width_m},
-                           {"cell_edge_m", p.surface_cells->max_edge},
-                           {"cells", p.surface_cells->size()},
-                           {"subdivisions", p.surface_cells->subdivisions},
-                           {"hits", sol.swept.hits}};
+    bool raster = false;
+    double length = 0.0;
+    double unfollowed = 0.0;
+    for (const auto& part : sol.partials) {
+      raster = raster || part.raster.lines > 0;
+      length += part.raster.process_length_m;
+      unfollowed += part.raster.unfollowed_m;
+    }
+    if (raster) {
+      doc["metrics"]["process_length_m"] = length;
+      doc["metrics"]["unfollowed_m"] = unfollowed;
+      doc["metrics"]["runtime_s"]["raster"] = sol.raster_s;
+    }
+    doc["coverage_map"] = {
+        {"footprint", raster ? "segments" : "guards"},   {"width_m", sol.swept_width_m},
+        {"cell_edge_m", p.surface_cells->max_edge},      {"cells", p.surface_cells->size()},
+        {"subdivisions", p.surface_cells->subdivisions}, {"hits", sol.swept.hits}};
   }
   nlohmann::json targets = nlohmann::json::array();
   for (std::size_t i = 0; i < p.targets->size(); ++i) {

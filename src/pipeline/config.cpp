@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "placecover/core/error.hpp"
+#include "placecover/pipeline/raster.hpp"
 #include "placecover/pipeline/registry.hpp"
 #include "placecover/pipeline/settings.hpp"
 
@@ -62,6 +63,11 @@ ConfigProblem checkConfig(const PlannerConfig& config) {
   PlannerConfig copy = config;  // the rows bind mutable members
   ConfigProblem p = checkValues(copy);
   if (p.key.empty()) p = checkRules(config.algorithm);
+  if (p.key.empty()) {
+    std::string what;
+    rasterDirection(config.process, &what);
+    if (!what.empty()) p = {"task.raster_direction", what};
+  }
   return p;
 }
 

@@ -12,6 +12,7 @@
 #include "placecover/geometry/surface_sampling.hpp"
 #include "placecover/motion/time_parameterization.hpp"
 #include "placecover/pipeline/mission_search.hpp"
+#include "placecover/pipeline/raster.hpp"
 #include "placecover/pipeline/registry.hpp"
 #include "placecover/pipeline/timing.hpp"
 #include "placecover/placement/candidates.hpp"
@@ -24,20 +25,18 @@ namespace placecover::pipeline {
 namespace {
 constexpr std::uint64_t kTargetStream = 0x7a46;
 
-// The footprint width of the swept-coverage figures: the robot config's tool.width, else the
-// disc within which points mode counts a point covered (2 x coverage_radius).
-double footprintWidth(const robot::RobotModel& robot, const PlannerConfig& config) {
-  return robot.toolWidth() > 0.0 ? robot.toolWidth() : 2.0 * config.task.coverage_radius;
-}
-
 // Cuts the problem's target surface into cells of an eighth of the footprint width (at most
 // 200 000 cells), unless @p p already has the cells for that width.
 void attachSurfaceCells(PreparedProblem& p, const Problem& problem, const PlannerConfig& config) {
   const double width = footprintWidth(*p.robot, config);
   if (problem.target_surface.empty()) {
     p.surface_cells.reset();
+    p.target_surface.reset();
     p.footprint_width = width;
     return;
+  }
+  if (!p.target_surface) {
+    p.target_surface = std::make_shared<const geometry::TriangleMesh>(problem.target_surface);
   }
   if (p.surface_cells && p.footprint_width == width) return;
   p.surface_cells = std::make_shared<const coverage::SurfaceCells>(
@@ -45,19 +44,25 @@ void attachSurfaceCells(PreparedProblem& p, const Problem& problem, const Planne
   p.footprint_width = width;
 }
 
-// The swept-coverage figures of points mode (issue 25): a footprint disc of the tool width
-// stamped at every guard's focus, per partial solution and in total (after the plan).
-void sweptCoverageOf(placement::Solution& solution, const PreparedProblem& p) {
+// The swept-coverage figures (issue 25): a footprint disc of the tool width stamped at every
+// guard's focus (points mode) or swept along every process segment (raster mode: one pass per
+// segment, its dense focus positions), per partial solution and in total (after the plan).
+void sweptCoverageOf(placement::Solution& solution, const PreparedProblem& p, bool raster) {
   if (!p.surface_cells) return;
   Stopwatch watch;
   coverage::FootprintSettings fs;
   fs.width = p.footprint_width;
   fs.max_normal_offset = 0.5 * p.footprint_width;
-  // Every guard is a pass of its own, so the total's hits are the partials' hits added up.
+  // Every guard (segment) is a pass of its own, so the total's hits are the partials' hits
+  // added up.
   std::vector<std::uint16_t> hits(p.surface_cells->size(), 0);
   for (auto& part : solution.partials) {
     std::vector<coverage::FootprintPass> stamps;
-    for (const auto& g : part.plan.guards) stamps.push_back({g.p_W});
+    if (raster) {
+      for (const auto& seg : part.raster.segments) stamps.push_back(seg.focus);
+    } else {
+      for (const auto& g : part.plan.guards) stamps.push_back({g.p_W});
+    }
     part.swept = coverage::sweptCoverage(*p.surface_cells, stamps, fs);
     for (std::size_t i = 0; i < hits.size(); ++i) {
       hits[i] = static_cast<std::uint16_t>(
@@ -370,7 +375,12 @@ placement::Solution plan(const PreparedProblem& p, const PlannerConfig& config,
   } else {
     planMissionOf(solution, p, config);
   }
-  sweptCoverageOf(solution, p);
+  if (config.process.kind == "raster") {
+    Stopwatch watch;
+    rasterSolution(solution, p, config, planners);
+    solution.raster_s = watch.seconds();
+  }
+  sweptCoverageOf(solution, p, config.process.kind == "raster");
   return solution;
 }
 

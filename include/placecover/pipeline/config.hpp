@@ -4,8 +4,10 @@
 /// and the rules that tie settings together (modes, strategy names).
 
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "placecover/coverage/coverage_types.hpp"
 
@@ -71,6 +73,19 @@ struct MapConfig {
   std::uint64_t seed{};
 };
 
+/// The task type and its raster settings (issue 25): rows of section `task` (task.process,
+/// task.overlap, task.process_speed, task.process_width, task.raster_direction,
+/// task.max_joint_step), kept out of coverage::TaskSettings, which the guards read.
+struct ProcessConfig {
+  std::string kind;  ///< points | raster
+  double overlap{};  ///< fraction of the width two neighbouring lines share
+  double speed{};    ///< m/s: tool speed along the surface in raster passes
+  double width{};    ///< m: footprint across a pass (0: robot config tool.width, else 2 delta)
+  /// unset or [auto]: the patch's principal axis; [x, y, z]: the line direction
+  std::optional<std::vector<std::string>> direction;
+  double max_joint_step{};  ///< rad or m: largest joint change between two line samples
+};
+
 /// Environment clearance (m) of mode best when no task.clearance is given.
 inline constexpr double kBestModeClearance = 0.01;
 
@@ -82,6 +97,7 @@ struct PlannerConfig {
   coverage::TaskSettings task;
   AlgorithmConfig algorithm;
   MapConfig map;
+  ProcessConfig process;
 };
 
 /// The keys of a config that the user gave ("task.clearance", "reachability.resolution").

@@ -101,6 +101,8 @@ struct PreparedQuery {
   /// and the footprint width they were cut for (m; robot config tool.width, else 2 x
   /// coverage_radius).
   std::shared_ptr<const coverage::SurfaceCells> surface_cells;
+  /// Problem::target_surface (null: none), sliced by the raster step (pipeline/raster.hpp).
+  std::shared_ptr<const geometry::TriangleMesh> target_surface;
   double footprint_width = 0.0;
 };
 

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "placecover/coverage/coverage_planner.hpp"
+#include "placecover/coverage/raster.hpp"
 #include "placecover/coverage/swept_coverage.hpp"
 #include "placecover/mission/mission.hpp"
 #include "placecover/motion/time_parameterization.hpp"
@@ -69,6 +70,9 @@ struct PartialSolution {
   /// The area this partial solution's tool footprint covers (pipeline::plan after the timing
   /// step; total_area_m2 0: not computed, no target surface; hits left empty).
   coverage::SweptCoverage swept;
+  /// The raster of task.process raster (pipeline/raster.hpp, after timing; empty in points
+  /// mode): process segments in order, joined by transitions from and to transport.
+  coverage::RasterPlan raster;
 };
 
 /// What the verified relation and its selector did (mode best).
@@ -118,6 +122,7 @@ struct Solution {
   coverage::SweptCoverage swept;
   double swept_width_m = 0.0;
   double swept_s = 0.0;
+  double raster_s = 0.0;  ///< wall time of the raster step (s; task.process raster)
   SelectionReport selection;
   /// The run was stopped early (CombinedProgress::should_stop): the partial solutions are the
   /// ones finished before the stop.
