@@ -188,8 +188,7 @@ void rasterSolution(placement::Solution& solution, const PreparedProblem& p,
   });
 
   // Round 2, partials in order: the cells no segment reaches yet, within each partial's reach
-  // (the farthest of its own cells from its base, plus twice the width), filled by the first
-  // partial that can.
+  // (the farthest of its own cells from its base), filled by the first partial that can.
   coverage::FootprintSettings fs;
   fs.width = rs.width;
   fs.max_normal_offset = 0.5 * rs.width;
@@ -206,7 +205,7 @@ void rasterSolution(placement::Solution& solution, const PreparedProblem& p,
     if (reach[k] < 0.0) continue;
     Stopwatch watch;
     const Eigen::Vector3d base = solution.partials[k].X_WB.translation();
-    const double r = reach[k] + 2.0 * rs.width;
+    const double r = reach[k];
     const std::size_t before = segments[k].size();
     const int lines = plans[k].lines;
     const double line_length = plans[k].line_length_m;
