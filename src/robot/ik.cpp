@@ -33,10 +33,29 @@ IkSolver::IkSolver(const RobotModel& model, IkSettings settings)
 int IkSolver::residual(const RobotData& data, const IkTarget& t, Eigen::VectorXd& e,
                        Eigen::Matrix<double, 6, Eigen::Dynamic>& A, double& pos_err,
                        double& ori_err) {
-  const Eigen::Vector3d dp = t.p_BT - data.X_BT.translation();
+  Eigen::Vector3d dp = t.p_BT - data.X_BT.translation();
+  if (t.disc_radius > 0.0) {
+    // Distance to the disc: to its plane inside its rim, else to the rim. A holds the exact
+    // derivative of the offset to the nearest disc point (P: its projector).
+    const Eigen::Vector3d& nrm = t.disc_normal_B;
+    const Eigen::Vector3d in = -dp + dp.dot(nrm) * nrm;
+    const double r = in.norm();
+    Eigen::Matrix3d P = nrm * nrm.transpose();
+    if (r > t.disc_radius) {
+      const Eigen::Vector3d radial = in / r;
+      const Eigen::Matrix3d tangential =
+          Eigen::Matrix3d::Identity() - P - radial * radial.transpose();
+      dp += in * (t.disc_radius / r);
+      P += radial * radial.transpose() + (1.0 - t.disc_radius / r) * tangential;
+    } else {
+      dp += in;
+    }
+    A.topRows<3>().noalias() = P * data.J.topRows<3>();
+  } else {
+    A.topRows<3>() = data.J.topRows<3>();
+  }
   pos_err = dp.norm();
   e.head<3>() = dp;
-  A.topRows<3>() = data.J.topRows<3>();
   ori_err = 0.0;
   switch (t.kind) {
     case IkTaskKind::kPosition:

@@ -91,6 +91,33 @@ TEST(Ik, UnreachableTargetIsAStatusNotAnException) {
   EXPECT_NEAR(r.position_error, 3.5, 1e-3);  // best effort: arm stretched towards the target
 }
 
+TEST(Ik, ADiscTargetIsReachedWhereItsCentreIsNot) {
+  // The planar 2R arm reaches 1.5 m: the centre 1.6 m out is not reachable, the disc of 0.2 m
+  // around it (in the arm's plane) is, and the solution's tool origin lies on the disc (the
+  // transport configuration points the arm along x, away from it).
+  const RobotModel model(testing::planar2R(1.0, 0.5));
+  RobotData data(model);
+  IkSolver ik(model, IkSettings{.max_iterations = 40, .max_attempts = 1});
+  IkTarget t;
+  t.p_BT = Eigen::Vector3d(0.0, 1.6, 0.0);
+  Rng rng(1);
+  EXPECT_FALSE(ik.solve(data, t, model.transport(), rng).ok());
+  t.disc_radius = 0.2;
+  t.disc_normal_B = Eigen::Vector3d::UnitZ();
+  const IkResult r = ik.solve(data, t, model.transport(), rng);
+  ASSERT_TRUE(r.ok());
+  toolForwardKinematics(model, data, r.q);
+  const Eigen::Vector3d d = data.X_BT.translation() - t.p_BT;
+  EXPECT_LT(std::abs(d.z()), 2e-4);
+  EXPECT_LT(d.head<2>().norm(), 0.2 + 2e-4);
+  // A start whose tool origin already lies inside the disc is a solution as it is.
+  t.p_BT = data.X_BT.translation() + Eigen::Vector3d(0.1, 0.05, 0.0);
+  const IkResult same = ik.solve(data, t, r.q, rng);
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(same.q, r.q);
+  EXPECT_EQ(same.position_error, 0.0);
+}
+
 TEST(Ik, TheStallTestGivesUpOnUnreachableTargetsAndKeepsReachableOnes) {
   // The spatial arm, with and without the stall test: reachable targets are solved about as
   // often, and an out-of-reach target costs far fewer iterations.

@@ -25,6 +25,10 @@ struct IkTarget {
   Eigen::Vector3d direction_B = Eigen::Vector3d::UnitZ();  ///< unit, kPositionAxis
   double axis_tolerance = 0.0;                             ///< rad, kPositionAxis
   Eigen::Matrix3d R_BT = Eigen::Matrix3d::Identity();      ///< kPose
+  /// > 0: the tool origin only has to reach the disc of this radius around p_BT in the plane
+  /// through p_BT normal to disc_normal_B (the position error is the distance to the disc), m
+  double disc_radius = 0.0;
+  Eigen::Vector3d disc_normal_B = Eigen::Vector3d::UnitZ();  ///< unit, with disc_radius > 0
 };
 
 /// Solver settings (units: m, rad).
