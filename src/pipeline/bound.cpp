@@ -140,8 +140,8 @@ std::uint64_t relationKey(const PreparedProblem& p, const PlannerConfig& config,
   // 3: the settings part is relationSettingsKey(); 2: witnesses of every found configuration.
   h.str("placecover-verified-relation-4");  // 4: the seed library of the default effort
   // Each effort's own version, so a change of one keeps the other's cache files.
-  // default 1: the library's slack attempt; exhaustive 1: the slack ring.
-  h.str(effort == placement::VerifyEffort::kExhaustive ? "exhaustive-1" : "default-1");
+  // default 1: the library's slack attempt, 2: the slack disc; exhaustive 1: the slack ring.
+  h.str(effort == placement::VerifyEffort::kExhaustive ? "exhaustive-1" : "default-2");
   h.str("padding-2");  // the end effector is exempt from task.clearance
   h.value(p.robot->hash());
   for (const auto& pair : p.collision->acm().pairs()) {  // robot config `acm` changes them

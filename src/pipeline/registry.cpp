@@ -141,6 +141,7 @@ placement::VerifiedPlanSettings verifiedPlanSettings(const PlannerConfig& config
   vs.verify.ik.max_attempts = al.verify_ik_attempts;
   vs.verify.ik.wrap_continuous = al.continuous_joints == "wrap";  // as the guard sampler's IK
   vs.verify.slack_fraction = al.verify_slack;
+  vs.verify.slack_disc = al.verify_slack_disc;
   vs.verify.quick_reject = al.verify_quick_reject;
   vs.prune_redundant = al.prune_redundant;
   vs.ilp_time_limit_s = al.ilp_time_limit;

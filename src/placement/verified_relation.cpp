@@ -266,6 +266,7 @@ VerifySettings effective(VerifySettings s) {
     s.ik.stall_window = 0;
     s.oriented_bound = false;  // the reference checks every pair the position bound allows
     s.library_size = 0;        // random restarts, as before the library
+    s.slack_disc = false;      // the reference aims at the points and its ring
   }
   return s;
 }
@@ -365,12 +366,23 @@ void VerifiedRelation::runCheck(std::size_t g, int t, const std::vector<Witness>
   // One attempt from each seed draws nothing from rng, so the attempts after them are those of
   // an unseeded check.
   const auto from = [&](const Eigen::VectorXd& q0) { return solve(s.single, q0); };
+  // Slack disc: a point no witness covers is tried from its witness seeds at the disc of
+  // coverage_radius around it in its normal's plane (a tool origin anywhere on it puts the focus
+  // near enough when the axis tilts inwards), so a seed stops at the first reachable part of it.
+  const bool disc = settings_.slack_disc && check.attempts > 0;
+  const auto aimAtDisc = [&] {
+    target.p_BT = X_BW * (p + task_.standoff * n);
+    target.disc_radius = task_.coverage_radius;
+    target.disc_normal_B = X_BW.linear() * n;
+  };
+  if (disc) aimAtDisc();
   for (int w : check.seeds) {
     if (from(witnesses[static_cast<std::size_t>(w)].q)) {
       check.covers = true;
       return;
     }
   }
+  target.disc_radius = 0.0;
   if (check.attempts <= 0) return;
   if (library_) {
     // The transport attempt, then the library configurations nearest the target but the last.
@@ -394,12 +406,17 @@ void VerifiedRelation::runCheck(std::size_t g, int t, const std::vector<Witness>
     if (check.covers || slack <= 0.0) return;
     // Coverage-radius slack: the focus only has to come within coverage_radius of the point, so
     // the last attempt aims at a point slack_fraction * coverage_radius from it towards the base
-    // (in the plane of the point's normal), from the last library seed or else the transport.
-    Eigen::Vector3d towards = X_WB.translation() - p;
-    towards -= towards.dot(n) * n;
-    if (towards.norm() < 1e-9) return;
-    target.p_BT =
-        X_BW * (p + slack * task_.coverage_radius * towards.normalized() + task_.standoff * n);
+    // (in the plane of the point's normal), or at the slack disc, from the last library seed or
+    // else the transport.
+    if (disc) {
+      aimAtDisc();
+    } else {
+      Eigen::Vector3d towards = X_WB.translation() - p;
+      towards -= towards.dot(n) * n;
+      if (towards.norm() < 1e-9) return;
+      target.p_BT =
+          X_BW * (p + slack * task_.coverage_radius * towards.normalized() + task_.standoff * n);
+    }
     check.covers = from(n_lib == 0 ? model.transport() : library_->q(check.library.back()));
     return;
   }

@@ -144,7 +144,8 @@ TEST(Settings, StrategiesDeclareTheirOwnRows) {
   };
   EXPECT_EQ(rowsOf("relation", "verified"),
             (std::set<std::string>{"algorithm.reach_dilation", "algorithm.verify_ik_attempts",
-                                   "algorithm.verify_slack", "algorithm.verify_quick_reject"}));
+                                   "algorithm.verify_slack", "algorithm.verify_slack_disc",
+                                   "algorithm.verify_quick_reject"}));
   EXPECT_EQ(rowsOf("selector", "ilp"), std::set<std::string>{"algorithm.ilp_time_limit"});
   EXPECT_EQ(rowsOf("improve", "ilp"), std::set<std::string>{"algorithm.ilp_time_limit"});
   EXPECT_EQ(rowsOf("edges", "birrt_lazy"), rowsOf("edges", "birrt_eager"));

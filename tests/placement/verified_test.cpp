@@ -266,6 +266,43 @@ TEST_F(Verified, QuickRejectKeepsAlmostEveryPairAndTheThreadIndependence) {
   for (std::size_t g = fast.size(); g-- > 0;) EXPECT_EQ(fast.verify(g), one[g]);
 }
 
+// The slack disc (algorithm.verify_slack_disc) adds pairs at the reach border and keeps almost
+// every other one; each of its pairs has a valid configuration whose focus covers the point, and
+// it does not depend on the thread count.
+TEST_F(Verified, SlackDiscAddsPairsWithValidWitnessesAndKeepsTheOthers) {
+  VerifySettings point;
+  point.quick_reject = true;
+  VerifySettings disc = point;
+  disc.slack_disc = true;
+  std::size_t point_pairs = 0;
+  std::size_t disc_pairs = 0;
+  std::size_t kept = 0;
+  std::vector<Bitset> one;
+  {
+    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+    VerifiedRelation a = relation(point);
+    VerifiedRelation b = relation(disc);
+    a.verifyEverything();
+    b.verifyEverything();
+    for (std::size_t g = 0; g < a.size(); ++g) {
+      point_pairs += a.coverable(g).count();
+      disc_pairs += b.coverable(g).count();
+      kept += a.coverable(g).countAnd(b.coverable(g));
+      one.push_back(b.coverable(g));
+      for (int t : b.coverable(g).ids()) {
+        if (!a.coverable(g).test(static_cast<std::size_t>(t)))
+          expectWitness(b, *prepared_->targets, g, t);
+      }
+    }
+  }
+  ASSERT_GT(point_pairs, 0U);
+  EXPECT_GT(disc_pairs, point_pairs);
+  EXPECT_GE(static_cast<double>(kept), 0.98 * static_cast<double>(point_pairs));
+  tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+  VerifiedRelation b = relation(disc);
+  for (std::size_t g = b.size(); g-- > 0;) EXPECT_EQ(b.verify(g), one[g]);
+}
+
 TEST_F(Verified, IlpNeedsNoMorePlacementsThanTheGreedyAndPlansCoverEverything) {
   const auto& p = *prepared_;
   CombinedProblem problem{p.validator, p.targets.get(), p.G, p.map.get()};

@@ -48,6 +48,8 @@ struct AlgorithmConfig {
   /// fraction of coverage_radius: where the last IK attempt of a verified pair aims (relation
   /// verified; 0: at the point)
   double verify_slack{};
+  /// the slack attempt aims at the whole slack disc around the point (relation verified)
+  bool verify_slack_disc{};
   /// fewer IK attempts for verified pairs the first attempts show infeasible (relation verified)
   bool verify_quick_reject{};
   bool prune_redundant{};   ///< drop redundant partial solutions

@@ -92,6 +92,13 @@ struct VerifySettings {
   /// Where the last library seed aims, as a fraction of coverage_radius from the target point
   /// towards the base (algorithm.verify_slack); 0: at the point itself, as the other seeds.
   double slack_fraction = 0.6;
+  /// Slack disc (algorithm.verify_slack_disc; default effort): a point no witness covers is
+  /// tried from its witness seeds, and with the slack attempt, at the whole disc of
+  /// coverage_radius around it in the plane of its normal (robot::IkTarget::disc_radius: the IK
+  /// stops at the first disc point it reaches) instead of the point itself and the one slack
+  /// point towards the base; a configuration still covers the point only when its focus lies
+  /// within coverage_radius of it.
+  bool slack_disc = false;
   /// Quick reject (algorithm.verify_quick_reject; default effort only): a point no witness
   /// covers is tried from its nearest witness only (not the two nearest), and when it has no
   /// library seed, the slack attempt (which would start from the transport configuration again)

@@ -18,6 +18,11 @@ constexpr SettingRow kVerifiedRows[] = {
            "fraction of coverage_radius from the point, towards the base, where the last IK "
            "attempt of a verified pair aims (0: at the point)")
         .verifies(),
+    flag("algorithm.verify_slack_disc", PLACECOVER_FIELD(algorithm.verify_slack_disc), true,
+         "an uncovered point's witness-seed and slack attempts aim at the whole disc of "
+         "coverage_radius around it in its normal's plane, not at the point and the one slack "
+         "point towards the base")
+        .verifies(),
     flag("algorithm.verify_quick_reject", PLACECOVER_FIELD(algorithm.verify_quick_reject), true,
          "fewer IK attempts for verified pairs the first attempts show infeasible: one witness "
          "seed for an uncovered point, no slack attempt from the transport configuration after "
