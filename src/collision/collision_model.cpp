@@ -20,7 +20,6 @@
 #include "placecover/geometry/convex_hull.hpp"
 
 namespace placecover::collision {
-namespace {
 
 using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
 
@@ -38,6 +37,20 @@ std::shared_ptr<Bvh> makeBvh(const geometry::TriangleMesh& mesh) {
   bvh->endModel();
   return bvh;
 }
+
+std::vector<Eigen::Vector4d> planesOf(const geometry::TriangleMesh& hull) {
+  std::vector<Eigen::Vector4d> planes;
+  for (const Eigen::Vector3i& t : hull.triangles) {
+    const Eigen::Vector3d& a = hull.vertices[static_cast<std::size_t>(t[0])];
+    const Eigen::Vector3d n = (hull.vertices[static_cast<std::size_t>(t[1])] - a)
+                                  .cross(hull.vertices[static_cast<std::size_t>(t[2])] - a)
+                                  .normalized();
+    planes.emplace_back(n.x(), n.y(), n.z(), n.dot(a));
+  }
+  return planes;
+}
+
+namespace {
 
 using MeshKey = std::tuple<std::string, double, double, double>;
 
@@ -109,18 +122,6 @@ std::shared_ptr<CollisionModel::Robot> buildRobot(const robot::RobotModel& model
   }
   buildAcm(model, settings, *geom);
   return geom;
-}
-
-std::vector<Eigen::Vector4d> planesOf(const geometry::TriangleMesh& hull) {
-  std::vector<Eigen::Vector4d> planes;
-  for (const Eigen::Vector3i& t : hull.triangles) {
-    const Eigen::Vector3d& a = hull.vertices[static_cast<std::size_t>(t[0])];
-    const Eigen::Vector3d n = (hull.vertices[static_cast<std::size_t>(t[1])] - a)
-                                  .cross(hull.vertices[static_cast<std::size_t>(t[2])] - a)
-                                  .normalized();
-    planes.emplace_back(n.x(), n.y(), n.z(), n.dot(a));
-  }
-  return planes;
 }
 
 // The shape grown by @p pad (m, > 0): it contains every point within pad of the shape. A box or

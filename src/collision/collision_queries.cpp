@@ -63,6 +63,26 @@ bool shapesCollide(CollisionData::Impl& data, int i, int j) {
   return data.result.isCollision();
 }
 
+bool insidePaddedHull(const fcl::CollisionObjectd& robot, const RobotShape& shape,
+                      const fcl::CollisionObjectd& env) {
+  const fcl::AABBd& a = env.getAABB();
+  const fcl::AABBd& b = robot.getAABB();
+  if (!((a.min_.array() >= b.min_.array()).all() && (a.max_.array() <= b.max_.array()).all())) {
+    return false;
+  }
+  const auto* bvh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(env.collisionGeometry().get());
+  if (bvh == nullptr) return false;
+  const Eigen::Isometry3d X_SE(robot.getTransform().inverse() * env.getTransform());
+  for (int v = 0; v < bvh->num_vertices; ++v) {
+    const Eigen::Vector3d p = X_SE * bvh->vertices[v];
+    if (std::all_of(shape.planes.begin(), shape.planes.end(),
+                    [&](const Eigen::Vector4d& pl) { return pl.head<3>().dot(p) <= pl[3]; })) {
+      return true;
+    }
+  }
+  return false;
+}
+
 namespace {
 
 CollisionData::Impl& checkedData(const CollisionModel& model, CollisionData& data,
@@ -99,30 +119,6 @@ struct EnvCollide {
   const fcl::CollisionObjectd* hit = nullptr;
   const RobotShape* padded = nullptr;  ///< a padded hull (planes set) checked as a surface
 };
-
-// True when a vertex of @p env lies inside the padded hull @p robot (planes of @p shape): a part
-// of an environment object inside the hull touches no hull triangle. Only an object whose
-// bounding box lies inside the hull's can be inside it (a rare, small object: its vertices are
-// few).
-bool insidePaddedHull(const fcl::CollisionObjectd& robot, const RobotShape& shape,
-                      const fcl::CollisionObjectd& env) {
-  const fcl::AABBd& a = env.getAABB();
-  const fcl::AABBd& b = robot.getAABB();
-  if (!((a.min_.array() >= b.min_.array()).all() && (a.max_.array() <= b.max_.array()).all())) {
-    return false;
-  }
-  const auto* bvh = dynamic_cast<const fcl::BVHModel<fcl::OBBRSSd>*>(env.collisionGeometry().get());
-  if (bvh == nullptr) return false;
-  const Eigen::Isometry3d X_SE(robot.getTransform().inverse() * env.getTransform());
-  for (int v = 0; v < bvh->num_vertices; ++v) {
-    const Eigen::Vector3d p = X_SE * bvh->vertices[v];
-    if (std::all_of(shape.planes.begin(), shape.planes.end(),
-                    [&](const Eigen::Vector4d& pl) { return pl.head<3>().dot(p) <= pl[3]; })) {
-      return true;
-    }
-  }
-  return false;
-}
 
 bool envCollideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
   auto* c = static_cast<EnvCollide*>(cdata);

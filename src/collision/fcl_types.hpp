@@ -2,6 +2,7 @@
 // Internal: the FCL side of CollisionModel / CollisionData (never included by public headers).
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/collision_geometry.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
@@ -13,6 +14,7 @@
 
 #include "placecover/collision/collision.hpp"
 #include "placecover/collision/collision_model.hpp"
+#include "placecover/geometry/mesh.hpp"
 
 namespace placecover::collision {
 
@@ -115,6 +117,18 @@ void updatePoses(const CollisionModel::Robot& robot, CollisionData::Impl& data,
 
 /// True when shapes @p i and @p j (poses already set) intersect: AABB test, then narrow phase.
 bool shapesCollide(CollisionData::Impl& data, int i, int j);
+
+/// An OBBRSS BVH over @p mesh.
+std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> makeBvh(const geometry::TriangleMesh& mesh);
+
+/// The planes (n, d: n . p <= d inside) of a convex hull's triangles.
+std::vector<Eigen::Vector4d> planesOf(const geometry::TriangleMesh& hull);
+
+/// True when a vertex of @p env lies inside the convex hull @p robot whose planes are those of
+/// @p shape (pose set): a part of an environment object inside the hull touches no hull triangle.
+/// Only an object whose bounding box lies inside the hull's can be inside it.
+bool insidePaddedHull(const fcl::CollisionObjectd& robot, const RobotShape& shape,
+                      const fcl::CollisionObjectd& env);
 
 /// Builds the ACM and the checked pair lists of @p robot_geom (shapes already built).
 void buildAcm(const robot::RobotModel& model, const CollisionSettings& settings,

@@ -1,6 +1,7 @@
 #include "placecover/io/robot_config.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "placecover/core/error.hpp"
@@ -166,11 +167,55 @@ robot::Shape readToolGeometry(const YamlNode& g) {
   return shape;  // X_LS in the tool frame here; the caller puts it in the link frame
 }
 
-// `base:` (docs/robot-config.md): the base's motion model, speed limits and setup time.
+// Sides of the polygon a `circle` footprint becomes (circumscribed: it contains the disc).
+constexpr int kCircleSides = 16;
+
+// `base.footprint` (docs/robot-config.md): `polygon` (convex, base frame) or `circle` (radius about
+// the base axis), `height` and an optional `bottom`.
+robot::BaseFootprint readFootprint(const YamlNode& f) {
+  if (!f.isMap()) f.fail("expected a mapping with 'polygon' or 'circle', and 'height'");
+  f.allowOnly({"polygon", "circle", "height", "bottom"});
+  if (f.has("polygon") == f.has("circle")) f.fail("expected exactly one of 'polygon' and 'circle'");
+  robot::BaseFootprint fp;
+  if (f.has("circle")) {
+    const double r = f["circle"].asDoubleIn(kLengthRange) / std::cos(M_PI / kCircleSides);
+    for (int k = 0; k < kCircleSides; ++k) {
+      const double a = 2.0 * M_PI * k / kCircleSides;
+      fp.polygon.emplace_back(r * std::cos(a), r * std::sin(a));
+    }
+  } else {
+    const YamlNode poly = f["polygon"];
+    if (!poly.isSequence() || poly.size() < 3) poly.fail("expected a list of >= 3 [x, y] points");
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      fp.polygon.push_back(poly.at(i).asVector2In(kCoordinateRange));
+    }
+    const std::size_t n = fp.polygon.size();
+    double area = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d& a = fp.polygon[i];
+      const Eigen::Vector2d& b = fp.polygon[(i + 1) % n];
+      area += a.x() * b.y() - a.y() * b.x();
+    }
+    if (!(std::abs(area) > 1e-9)) poly.fail("the polygon has no area");
+    if (area < 0.0) std::reverse(fp.polygon.begin(), fp.polygon.end());
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d e1 = fp.polygon[(i + 1) % n] - fp.polygon[i];
+      const Eigen::Vector2d e2 = fp.polygon[(i + 2) % n] - fp.polygon[(i + 1) % n];
+      if (e1.x() * e2.y() - e1.y() * e2.x() < -1e-12) {
+        poly.fail("the polygon is not convex (give its convex hull)");
+      }
+    }
+  }
+  fp.height = f["height"].asDoubleIn(kLengthRange);
+  fp.bottom = f.getDoubleIn("bottom", 0.0, kCoordinateRange);
+  return fp;
+}
+
+// `base:` (docs/robot-config.md): the base's motion model, speed limits, setup time and footprint.
 robot::BaseModel readBase(const YamlNode& b) {
   if (!b.isMap()) b.fail("expected a mapping with 'motion', 'max_speed', 'max_yaw_rate', ...");
   b.allowOnly({"motion", "turning_radius", "reverse", "max_speed", "max_yaw_rate",
-               "max_acceleration", "setup_time"});
+               "max_acceleration", "setup_time", "footprint"});
   robot::BaseModel base;
   const std::string motion = b["motion"].asString();
   if (motion == "holonomic") {
@@ -194,6 +239,7 @@ robot::BaseModel readBase(const YamlNode& b) {
   base.max_yaw_rate = b["max_yaw_rate"].asDoubleIn(kBaseYawRateRange);
   base.max_acceleration = b.getDoubleIn("max_acceleration", 0.0, kBaseAccelerationRange);
   base.setup_time = b.getDoubleIn("setup_time", 0.0, kSetupTimeRange);
+  if (b.has("footprint")) base.footprint = readFootprint(b["footprint"]);
   return base;
 }
 }  // namespace

@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "mission_internal.hpp"
+#include "placecover/collision/footprint.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/core/rng.hpp"
 #include "placecover/geometry/se3.hpp"
@@ -28,7 +29,8 @@ namespace og = ompl::geometric;
 namespace {
 
 constexpr std::uint64_t kBaseSamplerStream = 0xba5e;
-constexpr int kTightenPasses = 4;  // corner-tightening rounds after the shortcuts
+constexpr int kTightenPasses = 4;                // corner-tightening rounds after the shortcuts
+constexpr std::uint64_t kSearchStream = 0x5ea6;  // the streams of a leg's further searches
 
 Pose2 poseOf(const ob::State* s) {
   const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
@@ -113,6 +115,7 @@ struct BasePlanner::Impl {
   bool validPose(const Pose2& p);
   bool validMotion(const Pose2& a, const Pose2& b);
   std::vector<Pose2> shorten(std::vector<Pose2> w);
+  std::vector<Pose2> search(const Pose2& a, const Pose2& b, std::uint64_t seed_in);
 
   std::shared_ptr<const constraints::StateValidator> validator;
   std::shared_ptr<const MotionModel> model;
@@ -120,6 +123,11 @@ struct BasePlanner::Impl {
   double z = 0.0;
   constraints::ValidatorData data;
   double radius = 0.5;
+  /// The transport configuration apart from the environment: -1 not checked yet, 0 invalid (every
+  /// pose is), 1 valid (a pose needs only the environment checks).
+  int transport = -1;
+  /// base.footprint: the prism checked at every pose instead of the robot (null: the robot)
+  std::unique_ptr<collision::FootprintModel> footprint;
   std::vector<Pose2> scratch;
   std::shared_ptr<ob::SE2StateSpace> space;
   ob::SpaceInformationPtr si;
@@ -209,8 +217,18 @@ BasePlanner::Impl::Impl(std::shared_ptr<const constraints::StateValidator> v,
         "BasePlanner: expected check_step > 0, path_step > 0, time_limit > 0 and non-empty "
         "bounds");
   }
-  radius = sweepRadius(*validator, data);
   const robot::BaseModel& base = model->base();
+  if (base.footprint.given()) {
+    if (!validator->collisionPtr()) {
+      throw InvalidArgument("BasePlanner: a footprint needs a validator with a collision model");
+    }
+    const robot::BaseFootprint& fp = base.footprint;
+    footprint = std::make_unique<collision::FootprintModel>(validator->collisionPtr(), fp.polygon,
+                                                            fp.bottom, fp.bottom + fp.height);
+    radius = std::max(0.1, footprint->radius());
+  } else {
+    radius = sweepRadius(*validator, data);
+  }
   if (base.motion == robot::BaseMotion::kCar && base.reverse) {
     space = std::make_shared<ob::ReedsSheppStateSpace>(base.turning_radius);
   } else if (base.motion == robot::BaseMotion::kCar) {
@@ -246,13 +264,48 @@ bool BasePlanner::Impl::validPose(const Pose2& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::AngleAxisd(p.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   X.translation() = Eigen::Vector3d(p.x(), p.y(), z);
-  return validator->isValid(data, validator->robot().transport(), X);
+  if (footprint) return !footprint->collides(X);
+  // The transport configuration's limits, orientation, stability and self collision do not
+  // depend on the base pose: the first check settles them (its FK stays in data.robot), and
+  // later poses only need the validator's environment checks (the same verdicts, no FK).
+  if (transport < 0) {
+    const constraints::Validity v = validator->check(data, validator->robot().transport(), X);
+    transport = v == constraints::Validity::kValid ||
+                        v == constraints::Validity::kEnvironmentCollision ||
+                        v == constraints::Validity::kClearance
+                    ? 1
+                    : 0;
+    return v == constraints::Validity::kValid;
+  }
+  if (transport == 0) return false;
+  const constraints::ValidatorSettings& vs = validator->settings();
+  if (!vs.check_environment) return true;
+  const collision::CollisionModel& cm = *validator->collisionPtr();
+  if (collision::environmentContact(cm, data.collision, data.robot, X) !=
+      collision::EnvironmentContact::kNone) {
+    return false;
+  }
+  return !(
+      vs.environment_clearance > 0.0 &&
+      collision::environmentWithin(cm, data.collision, data.robot, X, vs.environment_clearance));
 }
 
+// Every sampled pose, coarse to fine (the poses 1-based at multiples of the largest power of two
+// first, then the odd multiples of each half of it): the same verdict as in order along the
+// curve, but a blocked curve is usually found after a few checks instead of halfway along it.
 bool BasePlanner::Impl::validMotion(const Pose2& a, const Pose2& b) {
   scratch.clear();
   model->sample(a, b, settings.check_step, radius, scratch);
-  return std::all_of(scratch.begin(), scratch.end(), [&](const Pose2& p) { return validPose(p); });
+  const std::size_t n = scratch.size();
+  std::size_t top = 1;
+  while (top * 2 <= n) top *= 2;
+  for (std::size_t s = top; s >= 1; s /= 2) {
+    for (std::size_t k = s; k <= n; k += s) {
+      if (s < top && (k / s) % 2 == 0) continue;  // checked at a coarser level
+      if (!validPose(scratch[k - 1])) return false;
+    }
+  }
+  return true;
 }
 
 // Greedy shortcuts: from each kept waypoint, the farthest later one of a halving sequence of
@@ -288,11 +341,68 @@ bool BasePlanner::validMotion(const Pose2& a, const Pose2& b) { return impl_->va
 double BasePlanner::radius() const { return impl_->radius; }
 const MotionModel& BasePlanner::model() const { return *impl_->model; }
 
+// One search a -> b from stream @p seed: RRTConnect, shortcuts, corner tightening, every curve
+// re-validated. The waypoints, or empty when no valid path was found within the budgets.
+std::vector<Pose2> BasePlanner::Impl::search(const Pose2& a, const Pose2& b,
+                                             std::uint64_t seed_in) {
+  seed = seed_in;
+  samplers = 0;
+  rrt->clear();
+  ob::ScopedState<> start(space), goal(space);
+  toState(a, start.get());
+  toState(b, goal.get());
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(start, goal);
+  rrt->setProblemDefinition(pdef);
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(settings.time_limit));
+  const std::uint64_t max_samples = settings.max_samples;
+  const std::uint64_t first = samples;
+  const Impl* c = this;
+  const ob::PlannerTerminationCondition ptc([c, deadline, max_samples, first] {
+    return (max_samples > 0 && c->samples - first >= max_samples) || Clock::now() >= deadline;
+  });
+  const ob::PlannerStatus status = rrt->solve(ptc);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    rrt->clear();
+    return {};
+  }
+  const auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  std::vector<Pose2> w;
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) w.push_back(poseOf(path.getState(i)));
+  rrt->clear();
+  w.front() = a;
+  w.back() = b;
+  w = shorten(std::move(w));
+  // Tighten the corners: halve every segment (the middle pose of its curve) and shorten again,
+  // keeping the result when it is faster.
+  for (int pass = 0; pass < kTightenPasses && w.size() > 2; ++pass) {
+    std::vector<Pose2> finer{w.front()};
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      scratch.clear();
+      model->sample(w[i - 1], w[i], settings.path_step, radius, scratch);
+      if (scratch.size() > 2) finer.push_back(scratch[scratch.size() / 2]);
+      finer.push_back(w[i]);
+    }
+    std::vector<Pose2> tighter = shorten(std::move(finer));
+    // A car's sub-curve to a middle pose need not be the shortest curve there: re-check.
+    bool valid = true;
+    for (std::size_t i = 1; i < tighter.size() && valid; ++i) {
+      valid = validMotion(tighter[i - 1], tighter[i]);
+    }
+    if (!valid || model->pathTime(tighter) >= model->pathTime(w)) break;
+    w = std::move(tighter);
+  }
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    if (!validMotion(w[i - 1], w[i])) return {};  // e.g. a reversed Dubins edge
+  }
+  return w;
+}
+
 BaseLeg BasePlanner::plan(const Pose2& a, const Pose2& b, std::uint64_t seed) {
   Impl& m = *impl_;
   BaseLeg leg;
-  m.seed = seed;
-  m.samplers = 0;
   m.samples = 0;
   if (!m.validPose(a) || !m.validPose(b)) {
     leg.status = LegStatus::kInvalidEnds;
@@ -302,58 +412,25 @@ BaseLeg BasePlanner::plan(const Pose2& a, const Pose2& b, std::uint64_t seed) {
     leg.status = LegStatus::kDirect;
     leg.waypoints = {a, b};
   } else {
-    m.rrt->clear();
-    ob::ScopedState<> start(m.space), goal(m.space);
-    toState(a, start.get());
-    toState(b, goal.get());
-    auto pdef = std::make_shared<ob::ProblemDefinition>(m.si);
-    pdef->setStartAndGoalStates(start, goal);
-    m.rrt->setProblemDefinition(pdef);
-    using Clock = std::chrono::steady_clock;
-    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                             std::chrono::duration<double>(m.settings.time_limit));
-    const std::uint64_t max_samples = m.settings.max_samples;
-    const Impl* c = &m;
-    const ob::PlannerTerminationCondition ptc([c, deadline, max_samples] {
-      return (max_samples > 0 && c->samples >= max_samples) || Clock::now() >= deadline;
-    });
-    const ob::PlannerStatus status = m.rrt->solve(ptc);
+    // Best of several searches (the first from @p seed itself): one RRT's detours vary a lot
+    // from seed to seed; a search whose path is within 1 % of the lower bound ends the loop.
+    const double bound = m.model->lowerBound(a, b);
+    double best = 0.0;
+    for (int k = 0; k < std::max(1, m.settings.searches); ++k) {
+      const std::uint64_t s =
+          k == 0 ? seed : deriveSeed(seed, {kSearchStream, static_cast<std::uint64_t>(k)});
+      std::vector<Pose2> w = m.search(a, b, s);
+      if (w.empty()) continue;
+      const double t = m.model->pathTime(w);
+      if (leg.waypoints.empty() || t < best) {
+        best = t;
+        leg.waypoints = std::move(w);
+      }
+      if (best <= 1.01 * bound) break;
+    }
     leg.samples = m.samples;
-    if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-      m.rrt->clear();
-      return leg;
-    }
-    const auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
-    std::vector<Pose2> w;
-    for (std::size_t i = 0; i < path.getStateCount(); ++i) w.push_back(poseOf(path.getState(i)));
-    m.rrt->clear();
-    w.front() = a;
-    w.back() = b;
-    w = m.shorten(std::move(w));
-    // Tighten the corners: halve every segment (the middle pose of its curve) and shorten again,
-    // keeping the result when it is faster.
-    for (int pass = 0; pass < kTightenPasses && w.size() > 2; ++pass) {
-      std::vector<Pose2> finer{w.front()};
-      for (std::size_t i = 1; i < w.size(); ++i) {
-        m.scratch.clear();
-        m.model->sample(w[i - 1], w[i], m.settings.path_step, m.radius, m.scratch);
-        if (m.scratch.size() > 2) finer.push_back(m.scratch[m.scratch.size() / 2]);
-        finer.push_back(w[i]);
-      }
-      std::vector<Pose2> tighter = m.shorten(std::move(finer));
-      // A car's sub-curve to a middle pose need not be the shortest curve there: re-check.
-      bool valid = true;
-      for (std::size_t i = 1; i < tighter.size() && valid; ++i) {
-        valid = m.validMotion(tighter[i - 1], tighter[i]);
-      }
-      if (!valid || m.model->pathTime(tighter) >= m.model->pathTime(w)) break;
-      w = std::move(tighter);
-    }
-    for (std::size_t i = 1; i < w.size(); ++i) {
-      if (!m.validMotion(w[i - 1], w[i])) return leg;  // kFailed: e.g. a reversed Dubins edge
-    }
+    if (leg.waypoints.empty()) return leg;  // kFailed
     leg.status = LegStatus::kPlanned;
-    leg.waypoints = std::move(w);
   }
   const MotionModel& model = *m.model;
   model.sampleTimed(leg.waypoints, m.settings.path_step, 1.0, leg.path, leg.path_time_s);

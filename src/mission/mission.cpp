@@ -13,6 +13,7 @@
 #include "placecover/core/rng.hpp"
 #include "placecover/core/timer.hpp"
 #include "placecover/coverage/tour_solver.hpp"
+#include "placecover/mission/plane_bound.hpp"
 
 namespace placecover::mission {
 
@@ -151,18 +152,33 @@ Mission planMission(std::shared_ptr<const constraints::StateValidator> validator
   }
   const double z = placements.front().translation().z();
 
+  // The lower bounds: the obstacle-free curve's time, or the rest-to-rest time over the shortest
+  // way around the obstacles (PlaneBound) when that is longer.
+  std::vector<Eigen::Vector2d> xy;
+  for (const Pose2& p : g.poses) xy.push_back(p.head<2>());
+  const Eigen::MatrixXd around = PlaneBound(*validator, base, z, ps.check_step).lengths(xy);
   Eigen::MatrixXd bound = Eigen::MatrixXd::Zero(n, n);
   std::map<Pair, BaseLeg> known;
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) {
       if (!g.real(i, j)) continue;
-      bound(i, j) = model->lowerBound(g.poses[i], g.poses[j]);
+      bound(i, j) = std::max(model->lowerBound(g.poses[i], g.poses[j]),
+                             restToRestTime(around(i, j), base.max_speed, base.max_acceleration));
       known.emplace(g.key(i, j), BaseLeg{});
     }
   }
   m.pairs_total = known.size();
   known.clear();
 
+  // The lazy rounds search each leg once; the final tour's searched legs get every search.
+  const int searches = ps.searches;
+  BasePlannerSettings once = ps;
+  once.searches = 1;
+  // The direction a leg is planned in: a symmetric leg from its smaller end.
+  const auto direction = [&](const Pair& k) {
+    return g.symmetric && poseLess(g.poses[k.second], g.poses[k.first]) ? Pair{k.second, k.first}
+                                                                        : k;
+  };
   tbb::enumerable_thread_specific<std::unique_ptr<BasePlanner>> planners;
   std::vector<int> order;
   for (;;) {
@@ -183,13 +199,21 @@ Mission planMission(std::shared_ptr<const constraints::StateValidator> validator
       }
     }
     if (todo.empty()) break;
-    // The direction each leg is planned in: a symmetric leg from its smaller end.
+    // Only the legs most likely to change the tour: the longest bounds first (a long leg is the
+    // likeliest to meet an obstacle), a fixed number per round whatever the thread count. A leg
+    // found slower than its bound re-routes the tour before the others are planned.
+    if (settings.legs_per_round > 0 &&
+        todo.size() > static_cast<std::size_t>(settings.legs_per_round)) {
+      std::stable_sort(todo.begin(), todo.end(), [&](const Pair& x, const Pair& y) {
+        return bound(x.first, x.second) > bound(y.first, y.second);
+      });
+      todo.resize(static_cast<std::size_t>(settings.legs_per_round));
+    }
     std::vector<Pair> dirs;
     std::vector<BaseLeg> legs(todo.size());
     std::vector<std::size_t> fresh;
     for (std::size_t t = 0; t < todo.size(); ++t) {
-      const auto [i, j] = todo[t];
-      dirs.push_back(g.symmetric && poseLess(g.poses[j], g.poses[i]) ? Pair{j, i} : Pair{i, j});
+      dirs.push_back(direction(todo[t]));
       const auto [u, v] = dirs.back();
       const BaseLeg* cached = nullptr;
       if (settings.cache) {
@@ -204,7 +228,7 @@ Mission planMission(std::shared_ptr<const constraints::StateValidator> validator
     }
     tbb::parallel_for(std::size_t{0}, fresh.size(), [&](std::size_t f) {
       auto& planner = planners.local();
-      if (!planner) planner = std::make_unique<BasePlanner>(validator, model, ps, z);
+      if (!planner) planner = std::make_unique<BasePlanner>(validator, model, once, z);
       const auto [u, v] = dirs[fresh[f]];
       legs[fresh[f]] = planner->plan(g.poses[u], g.poses[v], legSeed(seed, g.poses[u], g.poses[v]));
     });
@@ -216,6 +240,35 @@ Mission planMission(std::shared_ptr<const constraints::StateValidator> validator
       known[todo[t]] = dirs[t].first == todo[t].first ? std::move(legs[t]) : reversed(legs[t]);
     }
     m.pairs_planned += fresh.size();
+  }
+
+  // The tour's searched legs again with every search of the settings (the lazy rounds ran one
+  // per leg): the fastest of them replaces the leg, whose first search is the one it had, so the
+  // tour's travel only falls. Not cached: a cached leg stays the one a round would plan.
+  if (searches > 1) {
+    std::vector<Pair> slow;
+    std::vector<Pair> dirs;
+    for (const Pair& p : legsOf(g, order)) {
+      const Pair k = g.key(p.first, p.second);
+      if (known[k].status != LegStatus::kPlanned ||
+          std::find(slow.begin(), slow.end(), k) != slow.end()) {
+        continue;
+      }
+      slow.push_back(k);
+      dirs.push_back(direction(k));
+    }
+    std::vector<BaseLeg> legs(slow.size());
+    tbb::enumerable_thread_specific<std::unique_ptr<BasePlanner>> thorough;
+    tbb::parallel_for(std::size_t{0}, slow.size(), [&](std::size_t t) {
+      auto& planner = thorough.local();
+      if (!planner) planner = std::make_unique<BasePlanner>(validator, model, ps, z);
+      const auto [u, v] = dirs[t];
+      legs[t] = planner->plan(g.poses[u], g.poses[v], legSeed(seed, g.poses[u], g.poses[v]));
+    });
+    for (std::size_t t = 0; t < slow.size(); ++t) {
+      if (!legs[t].found() || !(legs[t].time_s < known[slow[t]].time_s)) continue;
+      known[slow[t]] = dirs[t].first == slow[t].first ? std::move(legs[t]) : reversed(legs[t]);
+    }
   }
 
   for (int k : order) m.order.push_back(k - 1);

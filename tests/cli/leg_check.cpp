@@ -5,7 +5,8 @@
 // the planner's curves): its poses and four more between each two (x, y and yaw linear) with the
 // scenario's real robot in its transport configuration against the scenario's environment,
 // padded by the task's clearance as `plan` builds the world (collision::environmentContact: no
-// contact, no padding touched) and free of self-collision; the path runs from the base pose of
+// contact, no padding touched; with the robot config's base.footprint that prism instead,
+// collision::FootprintModel) and free of self-collision; the path runs from the base pose of
 // its `from` to that of its `to`; a car's curvature stays within 1 / turning_radius and a
 // Dubins car (reverse: false) never backs up; a diff drive only drives along its heading; the
 // path times never decrease, the base never faster than max_speed between two poses. Prints
@@ -14,11 +15,13 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "placecover/collision/collision.hpp"
+#include "placecover/collision/footprint.hpp"
 #include "placecover/io/scenario.hpp"
 #include "placecover/io/scenario_run.hpp"
 #include "placecover/pipeline/problem.hpp"
@@ -71,6 +74,13 @@ int run(const std::string& scenario_file, const std::string& solution_file) {
     c.fail("transport", "self collision");
   }
   const placecover::robot::BaseModel& base = robot->base();
+  // With base.footprint the legs are planned with the footprint prism: check that instead.
+  std::unique_ptr<placecover::collision::FootprintModel> footprint;
+  if (base.footprint.given()) {
+    const auto& fp = base.footprint;
+    footprint = std::make_unique<placecover::collision::FootprintModel>(
+        world.collision, fp.polygon, fp.bottom, fp.bottom + fp.height);
+  }
   const json& partials = sol["partial_solutions"];
   const json& mission = sol["mission"];
   std::size_t poses = 0, legs = 0;
@@ -109,8 +119,9 @@ int run(const std::string& scenario_file, const std::string& solution_file) {
         const Eigen::Isometry3d X =
             baseAt(a.x() + f * (b.x() - a.x()), a.y() + f * (b.y() - a.y()), yaw, z);
         placecover::collision::CollisionReport report;
-        if (placecover::collision::environmentContact(model, data, rd, X, &report) !=
-            placecover::collision::EnvironmentContact::kNone) {
+        if (footprint ? footprint->collides(X, &report)
+                      : placecover::collision::environmentContact(model, data, rd, X, &report) !=
+                            placecover::collision::EnvironmentContact::kNone) {
           c.fail(where, "pose " + std::to_string(k) + (s > 0 ? "+" + std::to_string(s) : "") +
                             ": " + report.first + " touches " + report.second + " (padding " +
                             std::to_string(report.padding) + " m)");

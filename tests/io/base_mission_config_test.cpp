@@ -2,6 +2,10 @@
 // one-line errors naming the file and the key.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "../support/parse_errors.hpp"
 #include "../support/temp_dir.hpp"
 #include "placecover/io/robot_config.hpp"
@@ -91,6 +95,50 @@ TEST(BaseConfig, BadValuesNameFileAndKey) {
        {err("base: [1, 2]\n"), err("base: {motion: car, turning_radius: 2, max_speed: 1}\n")}) {
     EXPECT_EQ(e.find('\n'), std::string::npos) << e;
     EXPECT_NE(e, "(no error)");
+  }
+}
+
+TEST(BaseConfig, ReadsTheFootprint) {
+  TempDir dir;
+  const std::string base = "base: {motion: holonomic, max_speed: 1, max_yaw_rate: 1, footprint: ";
+  EXPECT_FALSE(loadWithBase(dir, "base: {motion: holonomic, max_speed: 1, max_yaw_rate: 1}\n")
+                   ->base()
+                   .footprint.given());
+  // Clockwise in the file: stored counter-clockwise.
+  const auto poly =
+      loadWithBase(dir, base + "{polygon: [[-1, 1], [1, 1], [1, -1], [-1, -1]], height: 2}}\n")
+          ->base()
+          .footprint;
+  ASSERT_EQ(poly.polygon.size(), 4U);
+  EXPECT_EQ(poly.polygon.front(), Eigen::Vector2d(-1, -1));
+  EXPECT_DOUBLE_EQ(poly.height, 2.0);
+  EXPECT_DOUBLE_EQ(poly.bottom, 0.0);
+  const auto disc =
+      loadWithBase(dir, base + "{circle: 0.5, height: 1.2, bottom: 0.05}}\n")->base().footprint;
+  ASSERT_EQ(disc.polygon.size(), 16U);
+  EXPECT_DOUBLE_EQ(disc.bottom, 0.05);
+  for (std::size_t i = 0; i < 16; ++i) {  // circumscribed: every edge 0.5 m from the axis
+    const Eigen::Vector2d m = 0.5 * (disc.polygon[i] + disc.polygon[(i + 1) % 16]);
+    EXPECT_NEAR(m.norm(), 0.5, 1e-12);
+  }
+  const auto err = [&](const std::string& fp) {
+    return parseErrorOf([&] { loadWithBase(dir, base + fp + "}\n"); });
+  };
+  for (const auto& [fp, key] : std::vector<std::pair<std::string, std::string>>{
+           {"{polygon: [[0, 0], [1, 0], [1, 1], [0.9, 0.2]], height: 1}", "not convex"},
+           {"{polygon: [[0, 0], [1, 0]], height: 1}", "base.footprint.polygon"},
+           {"{polygon: [[0, 0], [1, 0], [2, 0]], height: 1}", "no area"},
+           {"{circle: 0.5}", "height"},
+           {"{circle: 0.5, height: 0}", "base.footprint.height"},
+           {"{circle: -1, height: 1}", "base.footprint.circle"},
+           {"{circle: 0.5, polygon: [[0, 0], [1, 0], [1, 1]], height: 1}", "exactly one"},
+           {"{height: 1}", "exactly one"},
+           {"{circle: 0.5, height: 1, top: 2}", "top"},
+           {"[1, 2]", "base.footprint"}}) {
+    const std::string e = err(fp);
+    EXPECT_NE(e.find(key), std::string::npos) << fp << ": " << e;
+    EXPECT_NE(e.find("robot.yaml"), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
   }
 }
 

@@ -9,9 +9,11 @@
 #include <numeric>
 
 #include "../motion/motion_scenes.hpp"
+#include "placecover/collision/footprint.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/core/rng.hpp"
 #include "placecover/mission/base_path.hpp"
+#include "placecover/mission/plane_bound.hpp"
 
 namespace placecover::mission {
 namespace {
@@ -253,6 +255,69 @@ INSTANTIATE_TEST_SUITE_P(Models, LegTest,
                                            std::pair{robot::BaseMotion::kDiffDrive, true},
                                            std::pair{robot::BaseMotion::kCar, true},
                                            std::pair{robot::BaseMotion::kCar, false}));
+
+// The way around the wall: longer than the straight line across it, never longer than a leg
+// the planner finds, the straight line where the wall is not in the way.
+TEST(PlaneBound, GoesAroundTheWallAndStaysABound) {
+  const robot::BaseModel base = baseOf(robot::BaseMotion::kHolonomic);
+  const auto v = wallScene(base);
+  const PlaneBound pb(*v, base, 0.0, 0.02);
+  EXPECT_GT(pb.obstacles(), 0U);
+  const std::vector<Eigen::Vector2d> pts = {{-1.5, 0}, {1.5, 0}, {-2, -1}, {-2, 1}, {1.0, 1.5}};
+  const Eigen::MatrixXd len = pb.lengths(pts);
+  EXPECT_NEAR(len(2, 3), 2.0, 1e-12);  // the same side: nothing in the way
+  EXPECT_EQ(len(0, 1), len(1, 0));
+  // Around an end at |y| = 2 with the 0.2 m disc of the body (0.18 m after the check step).
+  EXPECT_GT(len(0, 1), 2.0 * std::hypot(1.5, 2.0));
+  auto model = std::make_shared<const MotionModel>(base);
+  BasePlanner planner(v, model, plannerSettings(), 0.0);
+  for (const auto& [i, j] : std::vector<std::pair<int, int>>{{0, 1}, {2, 4}, {3, 1}}) {
+    const Pose2 a(pts[static_cast<std::size_t>(i)].x(), pts[static_cast<std::size_t>(i)].y(), 0);
+    const Pose2 b(pts[static_cast<std::size_t>(j)].x(), pts[static_cast<std::size_t>(j)].y(), 0);
+    const BaseLeg leg = planner.plan(a, b, 5);
+    ASSERT_TRUE(leg.found());
+    EXPECT_LE(len(i, j), leg.length_m + 1e-9) << i << " -> " << j;
+    EXPECT_GT(len(i, j), (b - a).head<2>().norm() + 0.5) << i << " -> " << j;
+  }
+}
+
+// A wall at x = 0 from y = -3 to 3 with a 0.8 m gap at |y| < 0.4. The box robot (0.4 m wide)
+// drives straight through the gap; a 1 m square footprint does not fit and goes around an end.
+TEST(BaseFootprint, AFootprintWiderThanTheGapBlocksTheDirectLeg) {
+  const std::vector<collision::EnvironmentMesh> env = {
+      boxObstacle("lower", {0.2, 2.6, 1.0}, {0.0, -1.7, 0.5}),
+      boxObstacle("upper", {0.2, 2.6, 1.0}, {0.0, 1.7, 0.5})};
+  const Pose2 a(-1.5, 0, 0), b(1.5, 0, 0);
+  robot::BaseModel base = baseOf(robot::BaseMotion::kHolonomic);
+  {
+    const auto v = motion_testing::makeValidator(boxRobot(base), env);
+    BasePlanner planner(v, std::make_shared<const MotionModel>(base), plannerSettings(), 0.0);
+    EXPECT_EQ(planner.plan(a, b, 1).status, LegStatus::kDirect);
+  }
+  base.footprint.polygon = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+  base.footprint.height = 1.5;
+  const auto v = motion_testing::makeValidator(boxRobot(base), env);
+  const collision::FootprintModel footprint(v->collisionPtr(), base.footprint.polygon, 0.0, 1.5);
+  EXPECT_NEAR(footprint.radius(), std::sqrt(0.5), 1e-12);
+  EXPECT_FALSE(footprint.collides(poseXY(-1.5, 0, 0)));
+  EXPECT_TRUE(footprint.collides(poseXY(0, 0, 0)));      // in the gap
+  EXPECT_TRUE(footprint.collides(poseXY(0, 2.0, 0.3)));  // across the wall
+  // A wall piece inside the prism (no prism face crosses it) counts as well.
+  const auto post = motion_testing::makeValidator(
+      boxRobot(base), {boxObstacle("post", {0.1, 0.1, 0.3}, {0.0, 0.0, 0.5})});
+  EXPECT_TRUE(collision::FootprintModel(post->collisionPtr(), base.footprint.polygon, 0.0, 1.5)
+                  .collides(poseXY(0, 0, 0.2)));
+  auto model = std::make_shared<const MotionModel>(base);
+  BasePlanner planner(v, model, plannerSettings(), 0.0);
+  EXPECT_NEAR(planner.radius(), std::sqrt(0.5), 1e-12);
+  EXPECT_FALSE(planner.validMotion(a, b));
+  const BaseLeg leg = planner.plan(a, b, 1);
+  ASSERT_EQ(leg.status, LegStatus::kPlanned) << toString(leg.status);
+  EXPECT_GT(leg.length_m, 6.0);  // around an end of the wall at |y| = 3
+  for (const Pose2& p : leg.path) {
+    EXPECT_FALSE(footprint.collides(poseXY(p.x(), p.y(), p.z()))) << p.transpose();
+  }
+}
 
 // Brute force over every order of placements 1..n.
 double bruteForce(const Eigen::MatrixXd& cost, bool closed) {

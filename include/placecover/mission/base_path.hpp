@@ -80,9 +80,14 @@ class MotionModel {
 /// Settings of BasePlanner (plain data).
 struct BasePlannerSettings {
   double time_limit = 10.0;          ///< s, wall-clock budget of a leg's search
-  std::uint64_t max_samples = 5000;  ///< deterministic budget: random samples per leg (0: none)
-  double check_step = 0.02;          ///< m of base travel between checked poses
-  double path_step = 0.1;            ///< m between the poses of BaseLeg::path
+  std::uint64_t max_samples = 5000;  ///< deterministic budget: random samples per search (0: none)
+  /// Searches per leg whose obstacle-free curve is invalid, each from its own stream (the first
+  /// from the leg's seed); the fastest path is kept. A path within 1 % of the leg's lower bound
+  /// ends the loop early. planMission's lazy rounds search once per leg and give the final tour's
+  /// searched legs all of them.
+  int searches = 3;
+  double check_step = 0.02;  ///< m of base travel between checked poses
+  double path_step = 0.1;    ///< m between the poses of BaseLeg::path
   /// m: the sampling region is the box of every endpoint grown by this much.
   double margin = 2.0;
   /// Region the search samples (x, y; m). Empty: the endpoints' box grown by margin.
@@ -92,7 +97,7 @@ struct BasePlannerSettings {
 /// How a leg was found.
 enum class LegStatus {
   kDirect,       ///< the obstacle-free curve is valid
-  kPlanned,      ///< planned with RRTConnect and shortened
+  kPlanned,      ///< planned with RRTConnect and shortened (the fastest of the searches)
   kFailed,       ///< no valid path within the budgets
   kInvalidEnds,  ///< an endpoint is invalid with the robot in its transport configuration
 };
@@ -110,7 +115,7 @@ struct BaseLeg {
   std::vector<double> path_time_s;
   double length_m = 0.0;
   double time_s = 0.0;
-  std::uint64_t samples = 0;  ///< random samples of the search
+  std::uint64_t samples = 0;  ///< random samples of the searches
   bool found() const { return status == LegStatus::kDirect || status == LegStatus::kPlanned; }
 };
 
@@ -118,8 +123,10 @@ struct BaseLeg {
 BaseLeg reversed(const BaseLeg& leg);
 
 /// Plans base legs for one robot in one environment: the robot in its transport configuration at
-/// every checked pose. Not thread-safe (one per thread); deterministic: plan() gives the same leg
-/// for the same endpoints and seed whatever ran before (samples drawn from placecover::Rng).
+/// every checked pose (the validator's check), or, when the base model has a footprint
+/// (robot::BaseFootprint), that prism against the validator's environment instead. Not thread-safe
+/// (one per thread); deterministic: plan() gives the same leg for the same endpoints and seed
+/// whatever ran before (samples drawn from placecover::Rng).
 class BasePlanner {
  public:
   /// @param z height (m) and @p validator the check of the robot at every base pose
@@ -130,14 +137,17 @@ class BasePlanner {
   BasePlanner(const BasePlanner&) = delete;
   BasePlanner& operator=(const BasePlanner&) = delete;
 
-  /// Plans a leg a -> b: the obstacle-free curve when valid, else RRTConnect + shortcuts.
+  /// Plans a leg a -> b: the obstacle-free curve when valid, else the fastest of
+  /// BasePlannerSettings::searches RRTConnect searches, each shortened.
   BaseLeg plan(const Pose2& a, const Pose2& b, std::uint64_t seed);
-  /// True when the robot (transport configuration) is valid at pose @p p.
+  /// True when the robot (transport configuration) is valid at pose @p p (with a footprint: the
+  /// footprint touches no environment item, padded as the links are).
   bool validPose(const Pose2& p);
   /// True when every pose along the curve a -> b (check_step apart) is valid (a not checked).
   bool validMotion(const Pose2& a, const Pose2& b);
   /// The yaw check radius (m): the largest horizontal distance of the robot's geometry in its
-  /// transport configuration from the base's z axis (yaw steps are check_step / radius).
+  /// transport configuration (or of the footprint) from the base's z axis (yaw steps are
+  /// check_step / radius).
   double radius() const;
   const MotionModel& model() const;
 

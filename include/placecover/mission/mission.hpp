@@ -84,7 +84,10 @@ struct LegCache {
 struct MissionSettings {
   BasePlannerSettings planner;    ///< time_limit / max_samples overwritten from the spec
   int max_exact_placements = 13;  ///< Held-Karp up to this many placements, 2-opt + Or-opt above
-  LegCache* cache = nullptr;      ///< legs to reuse and extend (null: plan every leg afresh)
+  /// Legs planned per lazy round: of the tour's unplanned legs those with the largest lower
+  /// bounds (0: all of them). Fixed, so that the mission does not depend on the thread count.
+  int legs_per_round = 2;
+  LegCache* cache = nullptr;  ///< legs to reuse and extend (null: plan every leg afresh)
 };
 
 /// The order of @p n placements (nodes 1..n of @p cost, node 0 the start) on the (n+1)^2 cost

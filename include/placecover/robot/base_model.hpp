@@ -3,6 +3,9 @@
 /// How the mobile base moves between placements (robot config `base:`, docs/robot-config.md):
 /// plain data read by io and used by the mission layer (base legs, travel time).
 
+#include <Eigen/Core>
+#include <vector>
+
 namespace placecover::robot {
 
 /// Motion model of the base.
@@ -16,6 +19,16 @@ enum class BaseMotion {
 /// "none", "holonomic", "diff_drive" or "car".
 const char* toString(BaseMotion motion);
 
+/// The base's footprint for the base legs (robot config `base.footprint`): a vertical prism over a
+/// convex polygon in the base frame, checked against the environment along the legs in place of
+/// the whole robot in its transport configuration. An empty polygon: none (the default).
+struct BaseFootprint {
+  std::vector<Eigen::Vector2d> polygon;  ///< m, base frame, convex, counter-clockwise
+  double bottom = 0.0;                   ///< m, base frame z of the prism's lower face
+  double height = 0.0;                   ///< m, > 0: the prism spans [bottom, bottom + height]
+  bool given() const { return !polygon.empty(); }
+};
+
 /// The base model (SI units).
 struct BaseModel {
   BaseMotion motion = BaseMotion::kNone;
@@ -25,6 +38,7 @@ struct BaseModel {
   double max_yaw_rate = 0.0;      ///< rad/s, > 0: largest yaw rate
   double max_acceleration = 0.0;  ///< m/s^2, 0: none (speed changes are instantaneous)
   double setup_time = 0.0;        ///< s spent at every placement (stopping, outriggers, ...)
+  BaseFootprint footprint;        ///< none: legs check the robot in its transport configuration
 
   /// motion != kNone.
   bool given() const { return motion != BaseMotion::kNone; }
