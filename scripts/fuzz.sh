@@ -9,6 +9,9 @@
 #   FUZZ_BUILD_DIR=DIR     build folder (default build-fuzz)
 #   FUZZ_CXX=COMPILER      default clang++-14 (needs libclang-rt-14-dev)
 #   FUZZ_JOBS=N            build parallelism (default nproc)
+#   FUZZ_CONFIGURED=1      FUZZ_BUILD_DIR is already configured with PLACECOVER_FUZZ=ON (e.g. by
+#                          SANITIZE_FUZZ=1 scripts/sanitize.sh): keep its configuration and flags
+#                          and only build the harnesses there
 #   FUZZ_PARALLEL=N        harnesses run at once (default 1)
 #   FUZZ_SEEDS_ONLY=1      build and set up the corpora, run every seed and regression once
 #   FUZZ_REGRESSIONS=0     skip fuzz/regressions/ (default: run them first; any failure fails)
@@ -71,6 +74,12 @@ targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
 [[ " ${harnesses[*]} " == *" map "* ]] && targets+=(fuzz_map_seeds)
 t0=$(date +%s)
+if [[ ${FUZZ_CONFIGURED:-0} == 1 ]]; then
+  grep -q '^PLACECOVER_FUZZ:BOOL=ON$' "$build/CMakeCache.txt" 2>/dev/null || {
+    echo "fuzz.sh: FUZZ_CONFIGURED=1 but $build is not configured with PLACECOVER_FUZZ=ON" >&2
+    exit 2
+  }
+else
 cmake -S . -B "$build" -G Ninja "${launcher[@]}" \
   -DCMAKE_CXX_COMPILER="$cxx" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -79,6 +88,7 @@ cmake -S . -B "$build" -G Ninja "${launcher[@]}" \
   -DPLACECOVER_FUZZ=ON -DPLACECOVER_SANITIZE=address,undefined -DPLACECOVER_WERROR=OFF \
   -DPLACECOVER_BUILD_TESTS=OFF -DPLACECOVER_BUILD_BENCH=OFF -DPLACECOVER_BUILD_PYTHON=OFF \
   >"$build/logs/configure.log" 2>&1 || { cat "$build/logs/configure.log" >&2; exit 1; }
+fi
 # ccache hashes the preprocessed source and the flags, not the coverage ignorelist's content.
 export CCACHE_EXTRAFILES=$root/fuzz/coverage_ignorelist.txt${CCACHE_EXTRAFILES:+:$CCACHE_EXTRAFILES}
 echo "fuzz.sh: building ${targets[*]} in $build (-j$jobs)"

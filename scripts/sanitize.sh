@@ -9,6 +9,11 @@
 #                                  with the sanitizers, in half the memory); g++ works as well
 #   SANITIZE_JOBS=N                build and ctest parallelism (default nproc)
 #   SANITIZE_TESTS="dir ..."       tests/<dir> folders to build and run (default below)
+#   SANITIZE_FUZZ=1                also configure the libFuzzer harnesses (PLACECOVER_FUZZ=ON, the
+#                                  libraries get coverage instrumentation), so that
+#                                  `FUZZ_BUILD_DIR=<this folder> FUZZ_CONFIGURED=1 scripts/fuzz.sh`
+#                                  builds only the harnesses on these libraries (scripts/ci_extra.sh:
+#                                  one sanitizer build of the libraries instead of two)
 #
 # Only the layers' unit tests are built (no CLI, benchmarks, Python module, placement/report
 # end-to-end tests), with -O1 -gline-tables-only: line numbers in reports, fast compiles. ccache
@@ -50,9 +55,16 @@ if [[ $cxx == *clang* ]]; then
   extra=-Wno-unknown-warning-option
 fi
 
+fuzz=()
+if [[ ${SANITIZE_FUZZ:-0} == 1 ]]; then
+  fuzz=(-DPLACECOVER_FUZZ=ON)
+  # ccache hashes the flags, not the coverage ignorelist's content (as in scripts/fuzz.sh).
+  export CCACHE_EXTRAFILES=$root/fuzz/coverage_ignorelist.txt${CCACHE_EXTRAFILES:+:$CCACHE_EXTRAFILES}
+fi
+
 t0=$(date +%s)
 mkdir -p "$build"
-cmake -S . -B "$build" -G Ninja "${launcher[@]}" \
+cmake -S . -B "$build" -G Ninja "${launcher[@]}" "${fuzz[@]}" \
   -DCMAKE_CXX_COMPILER="$cxx" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 $debug -DNDEBUG" -DCMAKE_CXX_FLAGS="$extra" \

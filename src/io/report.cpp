@@ -329,6 +329,29 @@ json placementJson(const JsonReader& part, std::size_t k, const robot::RobotMode
                     {"trajectory_planning", rt["trajectory_planning"].number()},
                     {"tsp", rt["tsp"].number()}}}});
   if (part.has("execution_time_s")) out["execution_time_s"] = part["execution_time_s"].number();
+  if (part.has("process_segments")) {
+    // task.process raster: the tool focus along each process segment (tool pose + standoff along
+    // the tool axis), for the report's raster layer.
+    json paths = json::array();
+    const JsonReader segs = part["process_segments"];
+    for (std::size_t i = 0; i < segs.size(); ++i) {
+      const JsonReader poses = segs.at(i)["tool_poses"];
+      json flat = json::array();
+      for (std::size_t j = 0; j < poses.size(); ++j) {
+        const std::vector<double> x = poses.at(j).numbers();
+        const Eigen::Quaterniond o(x.size() == 7 ? x[6] : 0.0, x.size() == 7 ? x[3] : 0.0,
+                                   x.size() == 7 ? x[4] : 0.0, x.size() == 7 ? x[5] : 0.0);
+        if (x.size() != 7 || o.norm() < 1e-9) {
+          poses.at(j).fail("expected [x, y, z, qx, qy, qz, qw] with a non-zero quaternion");
+        }
+        const Eigen::Vector3d f =
+            Eigen::Vector3d(x[0], x[1], x[2]) + standoff * (o.normalized() * model.tool().axis_T);
+        for (int d = 0; d < 3; ++d) flat.push_back(rounded(f[d]));
+      }
+      paths.push_back(std::move(flat));
+    }
+    out["process_paths"] = std::move(paths);
+  }
   if (opt.speed_chart && part["trajectory"].has("timing")) {
     json chart = opt.speed_chart(
         report_detail::storedTrajectoryOf(part, static_cast<std::size_t>(model.numPlanning())));

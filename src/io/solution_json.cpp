@@ -305,6 +305,8 @@ nlohmann::json partialToJson(const robot::RobotModel& model, const placement::Pa
     out["transitions"] = std::move(trans);
     out["raster"] = {{"lines", r.lines},
                      {"line_length_m", r.line_length_m},
+                     {"fill_lines", r.fill_lines},
+                     {"fill_line_length_m", r.fill_line_length_m},
                      {"process_length_m", r.process_length_m},
                      {"transition_length_m", r.transition_length_m},
                      {"unfollowed_m", r.unfollowed_m},

@@ -216,10 +216,13 @@ void rasterSolution(placement::Solution& solution, const PreparedProblem& p,
           return !reached[c] && cell_owner[c] >= 0 && (cells.centre[c] - base).norm() <= r;
         },
         kFillStream);
-    // lines, line_length_m and unfollowed_m stay round 1's (the fill's lines cross its holes).
+    // lines, line_length_m and unfollowed_m stay round 1's (the fill's lines cross its holes);
+    // the fill's own lines are counted apart.
+    plans[k].fill_line_length_m = plans[k].line_length_m - line_length;
     plans[k].line_length_m = line_length;
     plans[k].unfollowed_m = unfollowed;
     fill_lines[k] = plans[k].lines - lines;
+    plans[k].fill_lines = fill_lines[k];
     plans[k].lines = lines;
     mark(segments[k], before);
     seconds[k] += watch.seconds();

@@ -48,7 +48,9 @@ TEST(Raster, SegmentsCoverTheTableTopAndSolutionJsonCarriesThem) {
     length += r.process_length_m;
     EXPECT_EQ(r.transitions.size(), r.segments.empty() ? 0U : r.segments.size() + 1);
     for (const auto& seg : r.segments) EXPECT_GE(seg.waypoints.size(), 2U);
-    EXPECT_GE(r.line_length_m + 1e-9, r.process_length_m * 0.9);
+    // The segments follow the region's lines or the fill round's.
+    EXPECT_GE(r.line_length_m + r.fill_line_length_m + 1e-9, r.process_length_m * 0.9);
+    EXPECT_EQ(r.fill_lines > 0, r.fill_line_length_m > 0.0);
   }
   ASSERT_GT(segments, 0U);
   // The table top is 0.6 x 0.3 m: lines 0.08 m apart, about area / spacing of passes.

@@ -331,6 +331,41 @@ TEST_F(ReportData, SpeedChartGetsTheStoredTrajectoryOfTheExportReader) {
   }
 }
 
+TEST_F(ReportData, RasterProcessPathsAreTheToolFocusOfTheSegments) {
+  json doc = solution();
+  // Two tool poses: identity, and a quarter turn about x (the tool axis turns with it).
+  doc["partial_solutions"][0]["process_segments"] = {
+      {{"line", 0},
+       {"waypoints", json::array()},
+       {"tool_poses",
+        {{1.0, 2.0, 3.0, 0.0, 0.0, 0.0, 1.0},
+         {0.0, 0.0, 1.0, std::sqrt(0.5), 0.0, 0.0, std::sqrt(0.5)}}},
+       {"length_m", 1.0}}};
+  const json d = io::solutionReportData(doc, "out/solution.json");
+  const json& paths = d["placements"][0]["process_paths"];
+  ASSERT_EQ(paths.size(), 1U);
+  ASSERT_EQ(paths[0].size(), 6U);
+  const double s = scenario_->config.task.standoff;
+  const Eigen::Vector3d axis = model().tool().axis_T;
+  const Eigen::Vector3d turned = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()) * axis;
+  const Eigen::Vector3d f0 = Eigen::Vector3d(1, 2, 3) + s * axis;
+  const Eigen::Vector3d f1 = Eigen::Vector3d(0, 0, 1) + s * turned;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(paths[0][k].get<double>(), f0[k], 1e-5);
+    EXPECT_NEAR(paths[0][3 + k].get<double>(), f1[k], 1e-5);
+  }
+  EXPECT_FALSE(d["placements"][1].contains("process_paths"));
+  doc["partial_solutions"][0]["process_segments"][0]["tool_poses"][1] = {0.0, 0.0, 1.0};
+  try {
+    io::solutionReportData(doc, "out/solution.json");
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("partial_solutions[0].process_segments[0].tool_poses[1]"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(ReportData, ChartSeriesOfASingleRun) {
   const json& f7 = data()["charts"]["fig7"];
   const json& parts = solution()["partial_solutions"];

@@ -4,6 +4,8 @@ export const UNCOVERED = [0.62, 0.62, 0.62];
 export const GUARD = [1.0, 0.86, 0.0];
 export const TRAJECTORY = [1.0, 0.0, 1.0];
 export const BACKGROUND = [0.965, 0.969, 0.976];
+/** Raster process paths (task.process raster): the tool focus along each pass. */
+export const PROCESS_PATH = [0.95, 0.45, 0.05];
 /** Base legs of the mission (paths on the floor) and the visiting-order labels. */
 export const BASE_PATH = [0.0, 0.72, 0.72];
 

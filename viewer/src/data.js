@@ -91,6 +91,9 @@ function parsePlacement(p, i, dofs) {
     elapsed: need(p, 'elapsed_s', path),
     runtime: need(p, 'runtime_s', path),
     executionTime: typeof p.execution_time_s === 'number' ? p.execution_time_s : null,
+    processPaths: p.process_paths == null ? []
+      : (Array.isArray(p.process_paths) ? p.process_paths : fail(`${path}.process_paths`, 'expected an array'))
+        .map((seg, k) => numberArray(seg, `${path}.process_paths[${k}]`, 3)),
     speed: parseSpeed(p.speed, `${path}.speed`),
   };
 }

@@ -161,6 +161,7 @@ export function buildPanel(panel, data, viewer) {
       'Candidate poses: arrows, blue (few) to red (many initially reachable points). Guards: yellow boxes. ' +
       'Tool-focus trajectories: magenta.' + (data.coverageMap ? ` Swept coverage map (footprint ${data.coverageMap.footprint}, ` +
       `${f(100 * data.coverageMap.width, 0)} cm wide): cells on the target surfaces red where no footprint reaches, green once, blue twice or more.` : '') +
+      (data.placements.some((p) => p.processPaths.length) ? ' Raster passes: orange lines, the tool focus along each process segment.' : '') +
       (data.mission ? ' Base legs: teal lines on the floor, teal numbers the visiting order.' : '')));
   viewer.emit();
 }

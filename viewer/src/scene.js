@@ -3,7 +3,7 @@ import * as THREE from 'three';
 import { Line2 } from 'three/examples/jsm/lines/Line2.js';
 import { LineMaterial } from 'three/examples/jsm/lines/LineMaterial.js';
 import { LineGeometry } from 'three/examples/jsm/lines/LineGeometry.js';
-import { BASE_PATH, GUARD, TRAJECTORY, reachColor, targetColors } from './colors.js';
+import { BASE_PATH, GUARD, PROCESS_PATH, TRAJECTORY, reachColor, targetColors } from './colors.js';
 import { cellColors, cellCorners } from './coverage.js';
 
 /** THREE.Color (linear) of an sRGB triple, so that unlit colours appear as given. */
@@ -170,18 +170,38 @@ function guardLayer(placements, size) {
   return mesh;
 }
 
+/** A screen-space-width line through flat xyz @p pts (at least two points) in sRGB @p rgb. */
+function polyline(pts, rgb, width) {
+  const g = new LineGeometry();
+  g.setPositions(pts);
+  const line = new Line2(g, new LineMaterial({ color: srgb(rgb), linewidth: width }));
+  line.computeLineDistances();
+  return line;
+}
+
 function trajectoryLayer(placements) {
   const group = new THREE.Group();
   const lines = placements.map((p) => {
-    const g = new LineGeometry();
-    const pts = p.focusPath.length >= 6 ? p.focusPath : [...p.focusPath, ...p.focusPath];
-    g.setPositions(pts);
-    const line = new Line2(g, new LineMaterial({ color: srgb(TRAJECTORY), linewidth: 2.5 }));
-    line.computeLineDistances();
+    const line = polyline(p.focusPath.length >= 6 ? p.focusPath : [...p.focusPath, ...p.focusPath], TRAJECTORY, 2.5);
     group.add(line);
     return line;
   });
   return { group, lines };
+}
+
+/** The raster process paths (tool focus along every pass) of every placement; null without any. */
+function processLayer(placements) {
+  const group = new THREE.Group();
+  const lines = [];
+  for (const p of placements) {
+    for (const seg of p.processPaths) {
+      if (seg.length < 6) continue;
+      const line = polyline(seg, PROCESS_PATH, 2);
+      group.add(line);
+      lines.push(line);
+    }
+  }
+  return { group: lines.length ? group : null, lines };
 }
 
 /** The mission's base legs as lines just above the floor, and the visiting order at each placement. */
@@ -196,10 +216,7 @@ function legLayer(data, labelScale) {
     const pts = [];
     for (let i = 0; i < l.path.length; i += 3) pts.push(l.path[i], l.path[i + 1], l.z + lift);
     if (pts.length === 3) pts.push(...pts);
-    const g = new LineGeometry();
-    g.setPositions(pts);
-    const line = new Line2(g, new LineMaterial({ color: srgb(BASE_PATH), linewidth: 3 }));
-    line.computeLineDistances();
+    const line = polyline(pts, BASE_PATH, 3);
     group.add(line);
     lines.push(line);
   }
@@ -262,7 +279,10 @@ export function buildLayers(data, bounds) {
   }
   const guardSize = Math.max(0.25 * (data.task.coverage_radius || 0.1), 0.6 * targets.spacing);
   const legs = legLayer(data, labelScale);
+  const process = processLayer(data.placements);
   return {
+    rasters: process.group,
+    processLines: process.lines,
     legs: data.mission ? legs.group : null,
     legLines: legs.lines,
     environment: environmentLayer(data.environment),

@@ -16,6 +16,7 @@ export const LAYERS = [
   ['labels', 'placement numbers'],
   ['guards', 'guards'],
   ['trajectories', 'trajectories'],
+  ['rasters', 'raster passes'],
   ['legs', 'base legs (mission)'],
   ['robot', 'robot (selected)'],
   ['robots', 'robots (all placements)'],
@@ -149,7 +150,7 @@ export class Viewer {
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
     const res = new THREE.Vector2(w, h);
-    for (const l of [...this.layers.trajectoryLines, ...this.layers.legLines]) l.material.resolution.copy(res);
+    for (const l of [...this.layers.trajectoryLines, ...this.layers.legLines, ...this.layers.processLines]) l.material.resolution.copy(res);
     this.requestRender();
   }
 

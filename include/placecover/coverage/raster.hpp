@@ -94,6 +94,10 @@ struct RasterPlan {
   std::vector<Transition> transitions;   ///< transport -> segment 0 -> ... -> transport
   int lines = 0;                         ///< raster lines of the region
   double line_length_m = 0.0;            ///< their total length (m)
+  /// Lines of the fill round (cells no segment reached yet, within the partial's reach; the
+  /// pipeline's raster step) and their length (m): the fill's segments follow these.
+  int fill_lines = 0;
+  double fill_line_length_m = 0.0;
   /// Length of line samples not followed (IK failed, invalid, or a jump above max_joint_step
   /// with no new branch) or in segments of one sample (m).
   double unfollowed_m = 0.0;

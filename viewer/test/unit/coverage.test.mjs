@@ -70,3 +70,14 @@ test('the report data carries the coverage map and rejects one that does not fit
   doc.coverage_map.subdivisions = subs.map((n, i) => (i === 3 ? 0.5 : n));
   assert.throws(() => parseReportData(doc), /coverage_map\.subdivisions\[3\]: expected an integer >= 1/);
 });
+
+test('raster process paths are parsed per placement and checked', () => {
+  const doc = makeDoc();
+  assert.deepEqual(parseReportData(doc).placements[0].processPaths, []);
+  doc.placements[1].process_paths = [[0, 0, 1, 0.5, 0, 1], [1, 1, 1, 1, 1.5, 1, 1, 2, 1]];
+  const p = parseReportData(doc).placements[1];
+  assert.equal(p.processPaths.length, 2);
+  assert.equal(p.processPaths[1].length, 9);
+  doc.placements[1].process_paths[0].pop();
+  assert.throws(() => parseReportData(doc), /placements\[1\]\.process_paths\[0\]: length 5 is not a multiple of 3/);
+});
