@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "../support/belt_context.hpp"
 #include "placecover/collision/collision.hpp"
 #include "placecover/geometry/mesh.hpp"
 #include "placecover/io/robot_config.hpp"
@@ -21,16 +22,7 @@ namespace {
 // The conveyor scenario's belt A (4 x 0.6 x 0.8 m), 1 cm clearance, the robot 0.8 m south of the
 // belt's axis facing it; targets on a 0.8 x 0.6 m patch of the belt top in front of it.
 struct BeltScene {
-  BeltScene() {
-    robot = io::loadRobotConfig(std::filesystem::path(PLACECOVER_SOURCE_DIR) /
-                                "robots/humanoid/robot.yaml");
-    geometry::TriangleMesh belt = geometry::makeBox(Eigen::Vector3d(4.0, 0.6, 0.8));
-    for (auto& v : belt.vertices) v.z() += 0.4;
-    collision::CollisionSettings cs;
-    cs.padding.links = 0.01;
-    auto model = std::make_shared<const collision::CollisionModel>(
-        robot, std::vector<collision::EnvironmentMesh>{{"belt_a", belt}}, cs);
-    ctx.validator = std::make_shared<const constraints::StateValidator>(robot, model);
+  BeltScene() : ctx(testing::beltContext(robot, 7)) {
     std::vector<Eigen::Vector3d> p, n;
     for (double x = -0.4; x <= 0.4 + 1e-9; x += 0.05) {
       for (double y = -0.3; y <= 0.3 + 1e-9; y += 0.05) {
@@ -40,14 +32,6 @@ struct BeltScene {
     }
     targets = std::make_unique<TargetPoints>(p, n);
     ctx.targets = targets.get();
-    ctx.X_WB.translation() = Eigen::Vector3d(0.0, -0.8, 0.0);
-    ctx.X_WB.linear() =
-        Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    ctx.task.coverage_radius = 0.1;
-    ctx.task.normal_tolerance = 0.5;
-    ctx.task.standoff = 0.05;
-    ctx.seed = 1;
-    ctx.stream = 7;
     for (std::size_t t = 0; t < p.size(); ++t) all.push_back(static_cast<int>(t));
   }
   std::vector<Guard> select(double align) const {

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "../support/belt_context.hpp"
 #include "placecover/collision/collision.hpp"
 #include "placecover/core/error.hpp"
 #include "placecover/coverage/birrt_edge_solver.hpp"
@@ -137,24 +138,7 @@ TEST(OrderSegments, ParallelLinesBecomeABoustrophedon) {
 // The conveyor scenario's belt A, the humanoid 0.8 m south of its axis facing it (as
 // guard_sampler_test), 1 cm clearance; raster lines on a 0.4 x 0.2 m patch of the belt top.
 struct BeltRaster {
-  BeltRaster() {
-    robot = io::loadRobotConfig(std::filesystem::path(PLACECOVER_SOURCE_DIR) /
-                                "robots/humanoid/robot.yaml");
-    geometry::TriangleMesh belt = geometry::makeBox(Eigen::Vector3d(4.0, 0.6, 0.8));
-    for (auto& v : belt.vertices) v.z() += 0.4;
-    collision::CollisionSettings cs;
-    cs.padding.links = 0.01;
-    auto model = std::make_shared<const collision::CollisionModel>(
-        robot, std::vector<collision::EnvironmentMesh>{{"belt_a", belt}}, cs);
-    ctx.validator = std::make_shared<const constraints::StateValidator>(robot, model);
-    ctx.X_WB.translation() = Eigen::Vector3d(0.0, -0.8, 0.0);
-    ctx.X_WB.linear() =
-        Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    ctx.task.coverage_radius = 0.1;
-    ctx.task.normal_tolerance = 0.5;
-    ctx.task.standoff = 0.05;
-    ctx.seed = 1;
-    ctx.stream = 3;
+  BeltRaster() : ctx(testing::beltContext(robot, 3)) {
     settings.width = 0.1;
     settings.overlap = 0.2;
     settings.max_joint_step = 0.2;
