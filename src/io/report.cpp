@@ -216,7 +216,9 @@ json coverageMapJson(const JsonReader& doc, const Scenario& sc) {
   }
   std::vector<std::int64_t> hits(cells);
   for (std::size_t i = 0; i < cells; ++i) {
-    hits[i] = h.at(i).integer();
+    // Up to 200 000 cells: the reader (and its key path) only for what is not a plain integer.
+    const json& v = h.raw()[i];
+    hits[i] = v.is_number_integer() ? v.get<std::int64_t>() : h.at(i).integer();
     if (hits[i] < 0) h.at(i).fail("expected a count >= 0");
   }
   const JsonReader m = doc["metrics"];

@@ -23,6 +23,12 @@ nlohmann::json vec(const Eigen::VectorXd& v) {
   return a;
 }
 nlohmann::json vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+// One row per configuration (trajectory waypoints, process segments, transitions).
+nlohmann::json rows(const std::vector<Eigen::VectorXd>& qs) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& q : qs) a.push_back(vec(q));
+  return a;
+}
 
 nlohmann::json pose(const Eigen::Isometry3d& X) {
   const double yaw = std::atan2(X.linear()(1, 0), X.linear()(0, 0));
@@ -227,8 +233,6 @@ nlohmann::json partialToJson(const robot::RobotModel& model, const placement::Pa
   for (const auto& g : part.plan.guards) {
     gs.push_back({{"joints", vec(g.q)}, {"end_effector", vec3(g.p_W)}, {"covered", g.covered}});
   }
-  nlohmann::json wps = nlohmann::json::array();
-  for (const auto& q : part.plan.trajectory) wps.push_back(vec(q));
   nlohmann::json out = {{"index", k},
                         {"pose_index", part.pose_index},
                         {"base_pose", pose(part.X_WB)},
@@ -237,7 +241,7 @@ nlohmann::json partialToJson(const robot::RobotModel& model, const placement::Pa
                         {"guards", gs},
                         {"trajectory",
                          {{"joint_names", model.planningJointNames()},
-                          {"waypoints", wps},
+                          {"waypoints", rows(part.plan.trajectory)},
                           {"waypoint_guard", part.plan.waypoint_guard}}},
                         {"path_length_m", part.plan.path_length_m},
                         {"covered_points", part.plan.covered},
@@ -278,27 +282,23 @@ nlohmann::json partialToJson(const robot::RobotModel& model, const placement::Pa
     // task.process raster (issue 25): the process motion, docs/solution-format.md.
     nlohmann::json segs = nlohmann::json::array();
     for (const auto& seg : r.segments) {
-      nlohmann::json q = nlohmann::json::array();
       nlohmann::json poses = nlohmann::json::array();
-      for (const auto& w : seg.waypoints) q.push_back(vec(w));
       for (const auto& X : seg.tool_poses) {
         const Eigen::Quaterniond o(X.linear());
         poses.push_back({X.translation().x(), X.translation().y(), X.translation().z(), o.x(),
                          o.y(), o.z(), o.w()});
       }
       segs.push_back({{"line", seg.line},
-                      {"waypoints", q},
+                      {"waypoints", rows(seg.waypoints)},
                       {"tool_poses", poses},
                       {"length_m", seg.length_m}});
     }
     nlohmann::json trans = nlohmann::json::array();
     for (const auto& tr : r.transitions) {
-      nlohmann::json q = nlohmann::json::array();
-      for (const auto& w : tr.path.waypoints) q.push_back(vec(w));
       trans.push_back(
           {{"from", tr.from < 0 ? nlohmann::json("transport") : nlohmann::json(tr.from)},
            {"to", tr.to < 0 ? nlohmann::json("transport") : nlohmann::json(tr.to)},
-           {"waypoints", q},
+           {"waypoints", rows(tr.path.waypoints)},
            {"length_m", tr.path.length_m}});
     }
     out["process_segments"] = std::move(segs);
